@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The two Quick start commands of the README:
+#   bash tools/dev.sh demo   installs what is missing, builds, and runs the main job on models/goblet.obj
+#   bash tools/dev.sh test   installs what is missing, builds, and runs the whole test suite
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(cmake g++ ninja-build ccache pkg-config
+  libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev
+  libcli11-dev nlohmann-json3-dev lib3mf-dev libpugixml-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
+  admesh prusa-slicer)
+
+install_deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "Installing: ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+build() {  # build DIR [cmake options...]
+  local dir=$1; shift
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$dir" -j "$(nproc)"
+}
+
+case "${1:-}" in
+  demo)
+    install_deps
+    build build
+    mkdir -p out
+    ./build/auxmesh extract models/goblet.obj -o out/goblet_bowties.ply --report out/goblet_extract.json
+    echo "wrote out/goblet_bowties.ply and out/goblet_extract.json"
+    ;;
+  test)
+    install_deps
+    build build -DAUXMESH_WERROR=ON
+    (cd build && ctest --output-on-failure -j "$(nproc)")
+    ;;
+  *)
+    echo "usage: bash tools/dev.sh demo|test" >&2
+    exit 2
+    ;;
+esac
