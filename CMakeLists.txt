@@ -20,6 +20,9 @@ find_package(Boost REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 
 add_compile_options(-Wall -Wextra)
 if(AUXMESH_WERROR)
@@ -34,7 +37,10 @@ endif()
 file(GLOB AUXMESH_LIB_SOURCES CONFIGURE_DEPENDS core/*.cpp io/*.cpp)
 add_library(auxmesh_lib STATIC ${AUXMESH_LIB_SOURCES})
 target_include_directories(auxmesh_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(auxmesh_lib PUBLIC CGAL::CGAL nlohmann_json::nlohmann_json)
+target_link_libraries(auxmesh_lib PUBLIC CGAL::CGAL nlohmann_json::nlohmann_json
+  PkgConfig::LIB3MF PkgConfig::PUGIXML)
+# CGAL's 3MF writer is compiled only when this is defined.
+target_compile_definitions(auxmesh_lib PUBLIC CGAL_LINKED_WITH_3MF)
 # Surface_mesh with the filtered kernel is in nearly every file: compile it once.
 target_precompile_headers(auxmesh_lib PRIVATE core/mesh_types.h)
 

@@ -1,0 +1,32 @@
+// Exact checks of a printable solid with CGAL Polygon Mesh Processing (exact predicates).
+// Inputs: a triangle mesh. Output: what holds; `printable()` when every check passes.
+#pragma once
+
+#include "core/mesh_types.h"
+
+#include <cstddef>
+
+namespace auxmesh {
+
+struct SolidCheck {
+  bool triangles = false;          // every face is a triangle
+  bool closed = false;             // no border edges
+  bool manifold = false;           // valid halfedge structure, no non-manifold vertex
+  bool self_intersecting = true;   // any two faces intersect (exact predicates)
+  bool bounds_volume = false;      // PMP::does_bound_a_volume
+  bool outward_oriented = false;   // every closed component is outward oriented
+  std::size_t components = 0;
+  std::size_t self_intersecting_pairs = 0;  // counted only when asked (count_pairs)
+  double volume = 0;               // signed volume, positive when outward
+  bool printable() const {
+    return triangles && closed && manifold && !self_intersecting && bounds_volume && outward_oriented;
+  }
+};
+
+struct SolidCheckOptions {
+  bool count_pairs = false;  // count all intersecting pairs instead of stopping at the first
+};
+
+SolidCheck check_solid(const Mesh& mesh, const SolidCheckOptions& options = {});
+
+}  // namespace auxmesh
