@@ -34,13 +34,17 @@ if(AUXMESH_SANITIZE)
 endif()
 
 # The library: io/ reads, checks and writes; core/ holds the algorithms.
-file(GLOB AUXMESH_LIB_SOURCES CONFIGURE_DEPENDS core/*.cpp io/*.cpp)
+file(GLOB AUXMESH_LIB_SOURCES CONFIGURE_DEPENDS core/*.cpp core/internal/*.cpp io/*.cpp)
 add_library(auxmesh_lib STATIC ${AUXMESH_LIB_SOURCES})
 target_include_directories(auxmesh_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auxmesh_lib PUBLIC CGAL::CGAL nlohmann_json::nlohmann_json
   PkgConfig::LIB3MF PkgConfig::PUGIXML)
-# CGAL's 3MF writer is compiled only when this is defined.
-target_compile_definitions(auxmesh_lib PUBLIC CGAL_LINKED_WITH_3MF)
+# CGAL's 3MF code is compiled only where CGAL_LINKED_WITH_3MF is defined, and it defines
+# non-inline functions: so only in the one file that writes 3MF, without the shared PCH.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/write_3mf.cpp)
+  set_source_files_properties(io/write_3mf.cpp PROPERTIES
+    SKIP_PRECOMPILE_HEADERS ON COMPILE_DEFINITIONS CGAL_LINKED_WITH_3MF)
+endif()
 # Surface_mesh with the filtered kernel is in nearly every file: compile it once.
 target_precompile_headers(auxmesh_lib PRIVATE core/mesh_types.h)
 

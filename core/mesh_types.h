@@ -30,6 +30,14 @@ namespace prop {
 inline constexpr const char* face_kind = "f:kind";            // FaceKind, on bow tie meshes
 inline constexpr const char* bow_tie_id = "f:bowtie_id";      // int, on quad meshes: bow tie index or -1
 inline constexpr const char* internally_paired = "f:internally_paired";  // bool, on quad meshes
+// Halfedge, on quad meshes: the bow tie's shared edge, oriented along its stripe ("upwards"),
+// in the bow tie's first face; the same value on both faces of a bow tie.
+inline constexpr const char* bow_tie_up = "f:bowtie_up";
+// On bow tie meshes: each vertex comes from an input vertex (v:origin_vertex) moved along the
+// input halfedge v:origin_halfedge (null halfedge: not moved) by v:origin_fraction of its length.
+inline constexpr const char* origin_vertex = "v:origin_vertex";
+inline constexpr const char* origin_halfedge = "v:origin_halfedge";
+inline constexpr const char* origin_fraction = "v:origin_fraction";
 }  // namespace prop
 
 }  // namespace auxmesh

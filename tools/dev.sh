@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ ninja-build ccache pkg-config
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev
-  libcli11-dev nlohmann-json3-dev lib3mf-dev libpugixml-dev
+  libcli11-dev nlohmann-json3-dev lib3mf-dev libzip-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   admesh prusa-slicer)
