@@ -1,0 +1,16 @@
+// Turns a flat sheet's planar region into a printable solid.
+#pragma once
+
+#include "core/mesh_types.h"
+#include "core/sheet_outline.h"
+
+namespace auxmesh {
+
+// Triangulates the region (constrained Delaunay, faces inside by nesting level) and extrudes it:
+// bottom at z = 0, top at z = thickness_mm, vertical side walls; a closed, outward-oriented
+// triangle mesh. Preconditions: the region's rings are simple and properly nested.
+// Throws InvalidInputError for a non-positive thickness, TopologyError if the region touches
+// itself at a point (the solid would not be manifold there) or a face cannot be added.
+Mesh extrude_region(const Region& region, double thickness_mm);
+
+}  // namespace auxmesh
