@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -33,6 +34,7 @@ struct Polygon {
   std::vector<Key> keys;
   FaceKind kind = FaceKind::gap;
   bool alive = true;
+  bool absorb = false;  // to be joined with a neighbouring gap (folded or without area)
 };
 
 // Removes cyclically repeated neighbours (a, a) so that identified corners count once.
@@ -103,7 +105,7 @@ class BowTieMeshBuilder {
   }
 
   std::size_t add_polygon(std::vector<Key> keys, FaceKind kind) {
-    polygons_.push_back({std::move(keys), kind, true});
+    polygons_.push_back({std::move(keys), kind, true, false});
     return polygons_.size() - 1;
   }
 
@@ -179,6 +181,8 @@ class BowTieMeshBuilder {
       }
       // The vertex itself is a corner of the gap (border or unpaired faces): the gap splits
       // there into one polygon per run of moved corners.
+      // A run spanning more than a half turn around v would come out folded over: such a
+      // piece joins a neighbouring gap instead (see absorb_degenerate_gaps).
       std::rotate(keys.begin(), first_stay, keys.end());
       std::vector<Key> arc{stay};
       for (std::size_t i = 1; i <= keys.size(); ++i) {
@@ -187,10 +191,25 @@ class BowTieMeshBuilder {
           arc.push_back(k);
           continue;
         }
-        if (arc.size() >= 3) add_polygon(arc, FaceKind::gap);
+        if (arc.size() >= 3) {
+          const std::size_t id = add_polygon(arc, FaceKind::gap);
+          polygons_[id].absorb = normal(arc) * surface_normal(v) <= 0;
+        }
         arc.assign(1, stay);
       }
     }
+  }
+
+  // The input surface's normal at v: the sum of its faces' (area-weighted) normals.
+  Vector surface_normal(Vertex v) const {
+    Vector n(0, 0, 0);
+    for (Halfedge h : CGAL::halfedges_around_target(in_.halfedge(v), in_)) {
+      if (in_.is_border(h)) continue;
+      std::vector<Point> pts;
+      for (Vertex u : CGAL::vertices_around_face(h, in_)) pts.push_back(in_.point(u));
+      n = n + newell(pts);
+    }
+    return n;
   }
 
   bool merge(long a, long b, FaceKind kind) {
@@ -233,14 +252,20 @@ class BowTieMeshBuilder {
     return a + t * (b - a);
   }
 
-  static double twice_area(const std::vector<Point>& pts) {
+  // Twice the vector area of a polygon (Newell's method).
+  static Vector newell(const std::vector<Point>& pts) {
     Vector n(0, 0, 0);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Point &p = pts[i], &q = pts[(i + 1) % pts.size()];
       n = n + Vector((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()),
                      (p.x() - q.x()) * (p.y() + q.y()));
     }
-    return std::sqrt(n.squared_length());
+    return n;
+  }
+  Vector normal(const std::vector<Key>& keys) const {
+    std::vector<Point> pts;
+    for (Key k : keys) pts.push_back(position(k));
+    return newell(pts);
   }
 
   // A gap with (nearly) no area, as where a straight border passes a vertex, joins a gap
@@ -255,14 +280,21 @@ class BowTieMeshBuilder {
     }
     for (std::size_t i = 0; i < polygons_.size(); ++i) {
       Polygon& p = polygons_[i];
-      if (!p.alive || p.kind != FaceKind::gap || !degenerate(p.keys)) continue;
-      for (std::size_t k = 0; k < p.keys.size() && polygons_[i].alive; ++k) {
+      if (!p.alive || p.kind != FaceKind::gap || !(p.absorb || degenerate(p.keys))) continue;
+      // Across the longest side first: the chord that has no area on its other side.
+      std::vector<std::size_t> sides(p.keys.size());
+      std::iota(sides.begin(), sides.end(), 0);
+      auto length = [&](std::size_t k) {
+        return CGAL::squared_distance(position(p.keys[k]), position(p.keys[(k + 1) % p.keys.size()]));
+      };
+      std::sort(sides.begin(), sides.end(), [&](std::size_t a, std::size_t b) { return length(a) > length(b); });
+      for (std::size_t k : sides) {
         const auto it = owner.find(directed(p.keys[(k + 1) % p.keys.size()], p.keys[k]));
         if (it == owner.end()) continue;
         const long j = it->second;
         if (merge(j, static_cast<long>(i), FaceKind::gap)) {
-          for (std::size_t m = 0; m < polygons_[j].keys.size(); ++m)
-            owner[directed(polygons_[j].keys[m], polygons_[j].keys[(m + 1) % polygons_[j].keys.size()])] = j;
+          const auto& merged = polygons_[j].keys;
+          for (std::size_t m = 0; m < merged.size(); ++m) owner[directed(merged[m], merged[(m + 1) % merged.size()])] = j;
           break;
         }
       }
@@ -270,12 +302,10 @@ class BowTieMeshBuilder {
   }
 
   bool degenerate(const std::vector<Key>& keys) const {
-    std::vector<Point> pts;
     double longest = 0;
-    for (Key k : keys) pts.push_back(position(k));
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      longest = std::max(longest, CGAL::squared_distance(pts[i], pts[(i + 1) % pts.size()]));
-    return twice_area(pts) <= 1e-9 * longest;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      longest = std::max(longest, CGAL::squared_distance(position(keys[i]), position(keys[(i + 1) % keys.size()])));
+    return std::sqrt(normal(keys).squared_length()) <= 1e-9 * longest;
   }
 
   Mesh assemble() {

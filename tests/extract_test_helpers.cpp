@@ -99,15 +99,17 @@ void expect_valid_bow_tie_mesh(const Mesh& input, const Mesh& out) {
   for (Face f : out.faces()) {
     const Vector n = newell(out, f);
     double longest = 0;
-    Vector input_normal(0, 0, 0);
+    // Flipped: against every input face at its corners' origins (one agreeing face is
+    // enough, since an edge gap at a sharp crease lies in one face only).
+    bool agrees = false;
     for (Halfedge h : CGAL::halfedges_around_face(out.halfedge(f), out)) {
       longest = std::max(longest, CGAL::squared_distance(out.point(out.source(h)), out.point(out.target(h))));
       const Vertex source = origin[out.target(h)];
       for (Halfedge g : CGAL::halfedges_around_target(input.halfedge(source), input))
-        if (!input.is_border(g)) input_normal = input_normal + newell(input, input.face(g));
+        if (!input.is_border(g)) agrees = agrees || n * newell(input, input.face(g)) > 0;
     }
     if (std::sqrt(n.squared_length()) <= 1e-6 * longest) ++thin;
-    if (n * input_normal <= 0) ++flipped;
+    if (!agrees) ++flipped;
   }
   EXPECT_EQ(thin, 0u) << "faces of (near) zero area";
   EXPECT_EQ(flipped, 0u) << "faces oriented against the input surface";
