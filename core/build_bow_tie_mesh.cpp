@@ -271,6 +271,12 @@ class BowTieMeshBuilder {
   // A gap with (nearly) no area, as where a straight border passes a vertex, joins a gap
   // beside it instead of becoming a sliver face.
   void absorb_degenerate_gaps() {
+    std::vector<std::size_t> candidates;
+    for (std::size_t i = 0; i < polygons_.size(); ++i) {
+      const Polygon& p = polygons_[i];
+      if (p.alive && p.kind == FaceKind::gap && (p.absorb || degenerate(p.keys))) candidates.push_back(i);
+    }
+    if (candidates.empty()) return;
     std::unordered_map<std::uint64_t, long> owner;
     auto directed = [](Key a, Key b) { return (std::uint64_t(a) << 32) | b; };
     for (std::size_t i = 0; i < polygons_.size(); ++i) {
@@ -278,9 +284,9 @@ class BowTieMeshBuilder {
       for (std::size_t k = 0; k < keys.size(); ++k)
         owner[directed(keys[k], keys[(k + 1) % keys.size()])] = static_cast<long>(i);
     }
-    for (std::size_t i = 0; i < polygons_.size(); ++i) {
+    for (std::size_t i : candidates) {
       Polygon& p = polygons_[i];
-      if (!p.alive || p.kind != FaceKind::gap || !(p.absorb || degenerate(p.keys))) continue;
+      if (!p.alive) continue;
       // Across the longest side first: the chord that has no area on its other side.
       std::vector<std::size_t> sides(p.keys.size());
       std::iota(sides.begin(), sides.end(), 0);
