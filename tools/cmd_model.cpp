@@ -1,0 +1,88 @@
+// `auxmesh model NAME -o OUT [--width W] [--height H] [--size MM]`: writes a built-in model.
+#include "core/errors.h"
+#include "core/models.h"
+#include "io/write_mesh.h"
+#include "tools/commands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace auxmesh::cli {
+namespace {
+
+struct ModelOptions {
+  std::string name;
+  std::string output;
+  std::optional<int> width, height;  // unset: the model's default (16 for grid, cylinder, torus)
+  std::optional<double> size;        // unset: the model's own units
+};
+
+// Longest side of the axis-aligned bounding box.
+double longest_side(const Mesh& mesh) {
+  double lo[3], hi[3];
+  std::fill(lo, lo + 3, std::numeric_limits<double>::infinity());
+  std::fill(hi, hi + 3, -std::numeric_limits<double>::infinity());
+  for (Vertex v : mesh.vertices()) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], mesh.point(v)[k]);
+      hi[k] = std::max(hi[k], mesh.point(v)[k]);
+    }
+  }
+  return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+}
+
+// Scales about the origin, so that models keep their placement (the revolved ones stand on z = 0
+// around the z axis, the grid starts at the origin).
+void scale_longest_side_to(Mesh& mesh, double size) {
+  const double factor = size / longest_side(mesh);
+  for (Vertex v : mesh.vertices()) mesh.point(v) = CGAL::ORIGIN + factor * (mesh.point(v) - CGAL::ORIGIN);
+}
+
+int checked_count(const std::optional<int>& value, const char* flag) {
+  if (!value) return 0;  // make_model's default
+  if (*value < 1)
+    throw InvalidInputError(std::string(flag) + " must be at least 1 (got " + std::to_string(*value) + ")");
+  return *value;
+}
+
+void run_model(const ModelOptions& options) {
+  const int width = checked_count(options.width, "--width");
+  const int height = checked_count(options.height, "--height");
+  if (options.size && !(*options.size > 0 && std::isfinite(*options.size)))
+    throw InvalidInputError("--size must be a positive number of millimetres (got " + std::to_string(*options.size) +
+                            ")");
+  Mesh mesh = make_model(options.name, width, height);
+  if ((options.width || options.height) && (options.name == "goblet" || options.name == "vase"))
+    std::cerr << "auxmesh: note: " << options.name << " has a fixed resolution; --width and --height are ignored\n";
+  if (options.size) scale_longest_side_to(mesh, *options.size);
+  // Qualified: with a std::string, ADL would pick CGAL's deprecated write_mesh(Surface_mesh, string).
+  auxmesh::write_mesh(mesh, std::filesystem::path(options.output));
+  std::cout << "wrote " << options.output << ": " << options.name << ", " << mesh.number_of_faces() << " quads, "
+            << mesh.number_of_vertices() << " vertices\n";
+}
+
+void add_model(CLI::App& app) {
+  auto options = std::make_shared<ModelOptions>();
+  std::string names;
+  for (const std::string& name : model_names()) names += (names.empty() ? "" : ", ") + name;
+  CLI::App* command = app.add_subcommand("model", "Write a built-in quad mesh (" + names + ")");
+  command->add_option("name", options->name, "Model: " + names)->required();
+  command->add_option("-o,--output", options->output, "Output mesh (.obj, .off, .ply)")->required();
+  command->add_option("--width", options->width,
+                      "Quads along x (grid) or around the axis (cylinder, torus); default 16");
+  command->add_option("--height", options->height,
+                      "Quads along y (grid), rings (cylinder) or around the tube (torus); default 16");
+  command->add_option("--size", options->size, "Scale so that the longest bounding-box side is this many mm");
+  command->callback([options] { run_model(*options); });
+}
+
+const Registration registration{30, add_model};
+
+}  // namespace
+}  // namespace auxmesh::cli
