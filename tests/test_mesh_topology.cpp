@@ -1,0 +1,122 @@
+// topology_stats on meshes built in code (cube, grid, grid with a hole, torus, two components)
+// and on the shared files, against the counts their SOURCES.md states.
+#include "core/mesh_topology.h"
+
+#include "core/mesh_check.h"
+#include "io/read_mesh.h"
+#include "mesh_test_helpers.h"
+
+namespace auxmesh {
+namespace {
+
+using mesh_testing::cube_soup;
+using mesh_testing::grid_soup;
+using mesh_testing::torus_soup;
+
+Mesh checked(const PolygonSoup& soup) {
+  MeshCheckOptions any_polygons;
+  any_polygons.require_quads = false;
+  return build_checked_mesh(soup, "test", any_polygons);
+}
+
+std::size_t boundary_edges(const Mesh& mesh) {
+  std::size_t count = 0;
+  for (const Edge e : mesh.edges()) count += mesh.is_border(e) ? 1 : 0;
+  return count;
+}
+
+PolygonSoup disjoint_union(PolygonSoup a, const PolygonSoup& b) {
+  const std::size_t offset = a.points.size();
+  for (const auto& p : b.points) a.points.push_back({p[0] + 10, p[1], p[2]});
+  for (auto face : b.faces) {
+    for (auto& v : face) v += offset;
+    a.faces.push_back(face);
+  }
+  return a;
+}
+
+TEST(MeshTopology, cube_is_a_closed_sphere) {
+  const TopologyStats stats = topology_stats(checked(cube_soup()));
+  EXPECT_EQ(stats.vertices, 8u);
+  EXPECT_EQ(stats.edges, 12u);
+  EXPECT_EQ(stats.faces, 6u);
+  EXPECT_EQ(stats.faces_by_size, (std::map<std::size_t, std::size_t>{{4, 6}}));
+  EXPECT_EQ(stats.components, 1u);
+  EXPECT_EQ(stats.boundary_loops, 0u);
+  EXPECT_EQ(stats.euler_characteristic, 2);
+  EXPECT_EQ(stats.genus, 0);
+}
+
+TEST(MeshTopology, grid_is_a_disk_and_a_hole_adds_a_loop) {
+  const TopologyStats grid = topology_stats(checked(grid_soup(3, 2)));
+  EXPECT_EQ(grid.vertices, 12u);
+  EXPECT_EQ(grid.edges, 17u);
+  EXPECT_EQ(grid.boundary_loops, 1u);
+  EXPECT_EQ(grid.euler_characteristic, 1);
+  EXPECT_EQ(grid.genus, 0);
+
+  PolygonSoup annulus = grid_soup(3, 3);
+  annulus.faces.erase(annulus.faces.begin() + 4);  // the middle quad
+  const TopologyStats stats = topology_stats(checked(annulus));
+  EXPECT_EQ(stats.boundary_loops, 2u);
+  EXPECT_EQ(stats.euler_characteristic, 0);
+  EXPECT_EQ(stats.genus, 0);
+}
+
+TEST(MeshTopology, torus_has_genus_one) {
+  const TopologyStats stats = topology_stats(checked(torus_soup(6, 4)));
+  EXPECT_EQ(stats.vertices, 24u);
+  EXPECT_EQ(stats.edges, 48u);
+  EXPECT_EQ(stats.boundary_loops, 0u);
+  EXPECT_EQ(stats.euler_characteristic, 0);
+  EXPECT_EQ(stats.genus, 1);
+}
+
+TEST(MeshTopology, genus_and_loops_add_up_over_components) {
+  const PolygonSoup soup = disjoint_union(disjoint_union(torus_soup(5, 3), cube_soup()), grid_soup(2, 2));
+  const TopologyStats stats = topology_stats(checked(soup));
+  EXPECT_EQ(stats.components, 3u);
+  EXPECT_EQ(stats.boundary_loops, 1u);
+  EXPECT_EQ(stats.euler_characteristic, 0 + 2 + 1);
+  EXPECT_EQ(stats.genus, 1);
+}
+
+TEST(MeshTopology, counts_faces_by_size) {
+  PolygonSoup soup = grid_soup(2, 1);
+  soup.faces[1] = {1, 2, 5};
+  soup.faces.push_back({1, 5, 4});
+  EXPECT_EQ(topology_stats(checked(soup)).faces_by_size, (std::map<std::size_t, std::size_t>{{3, 2}, {4, 1}}));
+}
+
+struct SharedTopology {
+  const char* name;
+  std::size_t components, boundary_loops, boundary_edges;
+  long euler_characteristic, genus;
+};
+
+TEST(MeshTopologySharedData, files_have_the_topology_sources_md_states) {
+  const SharedTopology files[] = {
+      {"blub_quadrangulated.obj", 1, 0, 0, 2, 0},
+      {"fandisk_quads.off", 1, 0, 0, 2, 0},
+      {"quadknot.obj", 1, 0, 0, 0, 1},
+      {"bamboo_pen.obj", 1, 0, 0, -14, 8},
+      {"horse_quad.obj", 1, 0, 0, 2, 0},
+      {"inspired_mesh_quads_Conjugate.off", 1, 1, 230, 1, 0},
+      {"tiling_square.obj", 1, 1, 180, 1, 0},
+      {"cube_fholes.obj", 1, 1, 32, 1, 0},
+      {"spot_control_mesh.obj", 1, 0, 0, 2, 0},
+  };
+  for (const auto& expected : files) {
+    AUXMESH_SHARED_FILE_OR_SKIP(file, expected.name);
+    const Mesh mesh = checked(read_polygon_soup(file));
+    const TopologyStats stats = topology_stats(mesh);
+    EXPECT_EQ(stats.components, expected.components) << expected.name;
+    EXPECT_EQ(stats.boundary_loops, expected.boundary_loops) << expected.name;
+    EXPECT_EQ(boundary_edges(mesh), expected.boundary_edges) << expected.name;
+    EXPECT_EQ(stats.euler_characteristic, expected.euler_characteristic) << expected.name;
+    EXPECT_EQ(stats.genus, expected.genus) << expected.name;
+  }
+}
+
+}  // namespace
+}  // namespace auxmesh
