@@ -2,12 +2,14 @@
 // refusals and their messages, and the shared real-world files.
 #include "io/read_mesh.h"
 
+#include "io/read_formats.h"
 #include "mesh_test_helpers.h"
 
 #include <algorithm>
 #include <bit>
 #include <cstring>
 #include <map>
+#include <random>
 
 namespace auxmesh {
 namespace {
@@ -251,6 +253,45 @@ TEST_F(ReadMesh, missing_file_and_folder_are_io_errors) {
   expect_refused<IOError>([&] { read_polygon_soup(missing); }, {"missing.obj: cannot open"});
   std::filesystem::create_directory(folder_.file("dir.obj"));
   expect_refused<IOError>([&] { read_polygon_soup(folder_.file("dir.obj")); }, {"is a folder"});
+}
+
+// ---------------------------------------------------------------- damaged files
+
+// Every damaged copy of a valid file either reads or is refused with InvalidInputError (never
+// another exception, a crash or a huge allocation). Read from memory: files would only be slow.
+TEST_F(ReadMesh, damaged_files_are_read_or_refused_cleanly) {
+  using Reader = PolygonSoup (*)(const std::string&, std::string_view);
+  const std::pair<Reader, std::string> originals[] = {
+      {io_internal::read_obj, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1 2/1 3/1 4/1\nf -4 -2 -1\n"},
+      {io_internal::read_off, "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"},
+      {io_internal::read_ply, binary_ply(false, false)},
+      {io_internal::read_ply, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+      {io_internal::read_stl, binary_stl("binary", 2, two_triangles)},
+      {io_internal::read_stl, "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                "endloop\nendfacet\nendsolid x\n"},
+  };
+  std::mt19937 random(3);
+  std::size_t refusals = 0;
+  for (const auto& [reader, original] : originals) {
+    for (int trial = 0; trial < 2000; ++trial) {
+      std::string damaged = original;
+      const std::size_t at = random() % damaged.size();
+      switch (trial % 3) {
+        case 0: damaged[at] = static_cast<char>(random()); break;
+        case 1: damaged.resize(at); break;
+        default: damaged.insert(at, 1, "0123456789 -\n/#\xff"[random() % 16]); break;
+      }
+      try {
+        reader("damaged", damaged);
+      } catch (const InvalidInputError&) {
+        ++refusals;
+      } catch (const std::exception& error) {
+        ADD_FAILURE() << original.substr(0, 5) << " trial " << trial << ": " << error.what();
+      }
+    }
+  }
+  EXPECT_GT(refusals, 2000u);  // the damage does reach the checks
 }
 
 // ---------------------------------------------------------------- shared real-world files
