@@ -35,8 +35,8 @@ std::vector<SheetCell> pattern_cells(const Mesh& pattern) {
   return cells;
 }
 
-void add_repair(SheetResult& result, const char* what, std::size_t count) {
-  if (count > 0) result.repairs.push_back({what, count});
+void add_repair(SheetResult& result, const char* action, std::size_t count, const char* reason) {
+  if (count > 0) result.repairs.push_back({action, count, reason});
 }
 
 // Counts and sizes of the complete cells.
@@ -124,8 +124,9 @@ SheetResult make_sheet(const PolygonWithHoles& outline, const SheetOptions& opti
   result.outline_area_mm2 = region.outline_area_mm2;
   result.material_area_mm2 = region.material_area_mm2;
   result.porosity = 1 - region.material_area_mm2 / region.outline_area_mm2;
-  add_repair(result, "removed_pieces", region.removed_pieces);
-  add_repair(result, "filled_openings", region.filled_openings);
+  add_repair(result, "removed_pieces", region.removed_pieces, "not connected to the main piece");
+  add_repair(result, "filled_openings", region.filled_openings,
+             "slits narrower than half a strut, cut from openings by the border");
   measure_pattern(result, options);
 
   result.solid = extrude_region(result.region, options.thickness_mm);

@@ -28,9 +28,11 @@ struct SheetOptions {
   std::optional<double> border_mm;          // band along the outline; unset: strut width; 0: none
 };
 
+// One kind of change made to keep one clean piece (the same fields as LatticeRepair).
 struct SheetRepair {
-  std::string what;  // "removed_pieces", "filled_openings"
+  std::string action;  // "removed_pieces", "filled_openings"
   std::size_t count = 0;
+  std::string reason;
 };
 
 struct SheetResult {

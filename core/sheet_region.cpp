@@ -18,7 +18,10 @@
 #include <CGAL/create_offset_polygons_2.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <list>
+#include <map>
 #include <sstream>
 
 namespace auxmesh {
@@ -165,6 +168,40 @@ std::vector<Side> classify(const std::vector<IPolygon>& polygons, const std::vec
   return sides;
 }
 
+// Openings of cells, computed once per shape and moved into place: a uniform pattern repeats a
+// few shapes, and the straight skeleton of a bow tie whose waist closes is slow (its two reflex
+// corners meet head on, which the skeleton resolves with exact arithmetic).
+class OpeningCache {
+ public:
+  explicit OpeningCache(double distance) : distance_(distance) {}
+
+  std::vector<IPolygon> openings(const IPolygon& cell) {
+    IK::Vector_2 offset = cell[0] - CGAL::ORIGIN;
+    std::vector<std::int64_t> key;  // corners relative to the first, to 1e-10 mm
+    for (const auto& p : cell.vertices()) {
+      key.push_back(std::llround((p.x() - offset.x()) * 1e10));
+      key.push_back(std::llround((p.y() - offset.y()) * 1e10));
+    }
+    auto [shape, inserted] = shapes_.try_emplace(std::move(key));
+    if (inserted) {
+      IPolygon at_origin;
+      for (const auto& p : cell.vertices()) at_origin.push_back(p - offset);
+      for (const IPwh& piece : shrink(IPwh(at_origin), distance_, "a cell"))
+        shape->second.push_back(piece.outer_boundary());  // a shrunk simple polygon has no holes
+    }
+    std::vector<IPolygon> placed;
+    for (const IPolygon& piece : shape->second) {
+      placed.emplace_back();
+      for (const auto& p : piece.vertices()) placed.back().push_back(p + offset);
+    }
+    return placed;
+  }
+
+ private:
+  double distance_;
+  std::map<std::vector<std::int64_t>, std::vector<IPolygon>> shapes_;
+};
+
 class RegionBuilder {
  public:
   RegionBuilder(const PolygonWithHoles& outline, const std::vector<SheetCell>& cells,
@@ -214,59 +251,80 @@ class RegionBuilder {
   // and clipped to it where they cross it.
   void collect_openings() {
     std::vector<IPolygon> openings;
-    std::vector<std::size_t> opening_cell;
+    std::vector<bool> may_touch;  // split by a closed waist into pieces whose boxes meet
+    OpeningCache cache(options_.strut_width_mm / 2);
     for (std::size_t i = 0; i < cells_.size(); ++i) {
       if (result_.placement[i] == CellPlacement::outside) continue;
-      std::vector<IPwh> pieces = shrink(IPwh(cell_polygons_[i]), options_.strut_width_mm / 2, "a cell");
+      std::vector<IPolygon> pieces = cache.openings(cell_polygons_[i]);
       if (pieces.empty() && result_.placement[i] == CellPlacement::complete) ++result_.closed_cells;
-      for (const IPwh& piece : pieces) {
-        openings.push_back(piece.outer_boundary());  // a shrunk simple polygon has no holes
-        opening_cell.push_back(i);
+      bool touching = false;
+      for (std::size_t a = 0; a < pieces.size(); ++a)
+        for (std::size_t b = a + 1; b < pieces.size(); ++b)
+          touching = touching || CGAL::do_overlap(pieces[a].bbox(), pieces[b].bbox());
+      for (IPolygon& piece : pieces) {
+        openings.push_back(std::move(piece));
+        may_touch.push_back(touching);
       }
     }
     std::vector<Side> sides = classify(openings, inner_);
     for (std::size_t k = 0; k < openings.size(); ++k) {
-      bool split_cell = (k > 0 && opening_cell[k - 1] == opening_cell[k]) ||
-                        (k + 1 < openings.size() && opening_cell[k + 1] == opening_cell[k]);
-      if (sides[k] == Side::inside && !split_cell) {
-        whole_openings_.push_back(to_exact(openings[k]));
-        ++result_.openings;
-      } else if (sides[k] != Side::outside) {
-        // A cell whose waist the struts close has two openings that may touch at a point:
-        // they go through the exact union as well.
+      if (sides[k] == Side::outside) continue;
+      if (sides[k] == Side::inside && !may_touch[k]) {
+        whole_openings_.push_back(std::move(openings[k]));
+      } else if (sides[k] == Side::inside) {
+        joined_openings_.emplace_back(to_exact(openings[k]));  // the exact union sorts out contacts
+      } else {
         for (EPwh& piece : clip(to_exact(openings[k]), exact_inner_)) add_cut_opening(std::move(piece));
       }
     }
+    result_.openings = whole_openings_.size() + joined_openings_.size();
   }
 
+  // Slits that the border leaves of an opening, narrower than half a strut, are filled: no
+  // printer or cutter makes them cleanly, and a regular opening is never that narrow.
   void add_cut_opening(EPwh piece) {
-    if (shrink(IPwh(to_cgal(to_ring(piece.outer_boundary()))), options_.strut_width_mm / 2,
-               "a cut opening")
-            .empty()) {
-      ++result_.filled_openings;  // narrower than a strut: filled rather than left as a slit
+    IPwh rounded(to_cgal(to_ring(piece.outer_boundary())));
+    if (shrink(rounded, options_.strut_width_mm / 4, "a cut opening").empty()) {
+      ++result_.filled_openings;
       return;
     }
-    cut_openings_.push_back(std::move(piece));
-    ++result_.openings;
+    joined_openings_.push_back(std::move(piece));
   }
 
+  // The openings that may meet something (cut by the border, or touching each other) are
+  // subtracted from the outline exactly; the others, strictly inside one piece of that and
+  // pairwise disjoint, are then added to it as holes with no arithmetic at all.
   void subtract_openings() {
-    EPolygonSet openings;
-    openings.insert(whole_openings_.begin(), whole_openings_.end());  // pairwise disjoint
-    if (!cut_openings_.empty()) openings.join(cut_openings_.begin(), cut_openings_.end());
     EPolygonSet material(to_exact(outline_));
-    material.difference(openings);
-    std::vector<EPwh> pieces;
-    material.polygons_with_holes(std::back_inserter(pieces));
-    if (pieces.empty()) throw TopologyError("sheet: no material is left inside the outline");
-    auto main_piece = std::max_element(pieces.begin(), pieces.end(), [](const EPwh& a, const EPwh& b) {
-      return exact_area(a) < exact_area(b);
+    if (!joined_openings_.empty()) {
+      EPolygonSet joined;
+      joined.join(joined_openings_.begin(), joined_openings_.end());
+      material.difference(joined);
+    }
+    std::vector<EPwh> exact_pieces;
+    material.polygons_with_holes(std::back_inserter(exact_pieces));
+    if (exact_pieces.empty()) throw TopologyError("sheet: no material is left inside the outline");
+    Region pieces;
+    std::vector<IPolygon> outers;
+    for (const EPwh& piece : exact_pieces) {
+      pieces.push_back(to_plain(piece));
+      outers.push_back(to_cgal(pieces.back().outer));
+    }
+    for (const IPolygon& opening : whole_openings_) {
+      std::size_t host = 0;  // with one piece, no need to look
+      while (host + 1 < pieces.size() && !strictly_in(outers[host], opening[0])) ++host;
+      Ring hole = to_ring(opening);
+      std::reverse(hole.begin(), hole.end());
+      pieces[host].holes.push_back(std::move(hole));
+    }
+    auto main_piece = std::max_element(pieces.begin(), pieces.end(), [](const PolygonWithHoles& a, const PolygonWithHoles& b) {
+      return area(a) < area(b);
     });
     result_.removed_pieces = pieces.size() - 1;
-    result_.region = {to_plain(*main_piece)};
     // Openings that merged with a hole of the outline (no border) are no longer counted.
-    result_.openings = std::max(main_piece->number_of_holes(), outline_.number_of_holes()) -
-                       outline_.number_of_holes();
+    std::size_t outline_holes = outline_.number_of_holes();
+    result_.openings = std::max(main_piece->holes.size(), outline_holes) - outline_holes;
+    result_.region = {std::move(*main_piece)};
     result_.outline_area_mm2 = area(to_plain(outline_));
     result_.material_area_mm2 = area(result_.region);
   }
@@ -277,8 +335,8 @@ class RegionBuilder {
   std::vector<IPwh> inner_;  // outline shrunk by the border: openings stay inside it
   std::vector<EPwh> exact_inner_;
   std::vector<IPolygon> cell_polygons_;
-  std::vector<EPolygon> whole_openings_;
-  std::vector<EPwh> cut_openings_;
+  std::vector<IPolygon> whole_openings_;  // strictly inside the border, pairwise disjoint
+  std::vector<EPwh> joined_openings_;  // openings that may touch each other
   SheetRegion result_;
 };
 

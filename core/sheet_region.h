@@ -33,7 +33,7 @@ struct SheetRegion {
   std::vector<CellPlacement> placement;  // per input cell, in input order
   std::size_t openings = 0;              // holes in the material that come from cells
   std::size_t closed_cells = 0;          // complete cells whose struts leave no opening
-  std::size_t filled_openings = 0;       // cut openings narrower than the strut width, filled
+  std::size_t filled_openings = 0;       // openings the border cuts to slits under half a strut, filled
   std::size_t removed_pieces = 0;        // pieces not connected to the main piece, removed
   double outline_area_mm2 = 0;
   double material_area_mm2 = 0;
@@ -41,8 +41,8 @@ struct SheetRegion {
 
 // Material = outline minus, for every cell, its opening: the cell shrunk by half a strut width
 // (mitred straight-skeleton offset, so every strut is at least strut_width wide), clipped to the
-// outline shrunk by border_mm. Cut openings narrower than the strut width are filled, and only
-// the largest connected piece is kept.
+// outline shrunk by border_mm. Slits narrower than half a strut that the border cuts from an
+// opening are filled, and only the largest connected piece is kept.
 // Preconditions: cells are simple, counter-clockwise and pairwise interior-disjoint.
 // Throws InvalidInputError naming the option for a non-positive strut width, a border between 0
 // and the strut width, or struts that close every opening; TopologyError if an offset fails.

@@ -326,23 +326,36 @@ TEST(SheetRegion, removes_a_ring_left_floating_in_an_opening) {
   EXPECT_NEAR(area(region.region), area(plain.region), 1e-9);
 }
 
-TEST(SheetRegion, fills_cut_openings_narrower_than_a_strut) {
-  RectangleCase rc;
-  rc.pitch = 5;  // the internal bow ties cut by the bottom border leave slits under 1 mm
-  std::vector<SheetCell> cells = regular_cells(rc.pattern());
-  SheetRegion region = build_sheet_region(rectangle_outline(rc.width(), rc.height()), cells, {rc.strut, rc.border});
-  EXPECT_GT(region.filled_openings, 0u);
-  ASSERT_EQ(region.region.size(), 1u);
-  // No hole left is narrower than the strut: each still has a point 0.5 mm from its boundary,
-  // checked by its area against its perimeter (a slit of width w has area < w * perimeter / 2).
-  for (const Ring& hole : region.region[0].holes) {
-    double perimeter = 0;
-    for (std::size_t i = 0; i < hole.size(); ++i) {
-      const Point2 &a = hole[i], &b = hole[(i + 1) % hole.size()];
-      perimeter += std::hypot(b.x - a.x, b.y - a.y);
-    }
-    EXPECT_GT(-signed_area(hole), 0.5 * rc.strut * perimeter / 2);
+double perimeter(const Ring& ring) {
+  double sum = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    sum += std::hypot(b.x - a.x, b.y - a.y);
   }
+  return sum;
+}
+
+TEST(SheetRegion, fills_slits_the_border_cuts_from_openings) {
+  RectangleCase rc;
+  std::vector<SheetCell> cells = regular_cells(rc.pattern());
+  // The top border's inner edge 0.2 mm above the lowest points of the openings of the bow ties
+  // in row `rows` (beyond the sheet): each leaves two slits, 0.2 mm high, in its lower corners.
+  double lowest = HUGE_VAL;
+  for (const SheetCell& cell : cells)
+    if (cell.kind == FaceKind::bow_tie && std::abs(cell.ring[0].y - grid_point(rc.pattern(), 0, rc.rows + t_default).y) < 1e-9)
+      for (const Point2& p : mitred_inset(cell.ring, rc.strut / 2)) lowest = std::min(lowest, p.y);
+  double height = lowest + 0.2 + rc.border;
+  SheetRegion region = build_sheet_region(rectangle_outline(rc.width(), height), cells, {rc.strut, rc.border});
+  EXPECT_EQ(region.filled_openings, std::size_t(2 * rc.stripes));
+  ASSERT_EQ(region.region.size(), 1u);
+  // What is left has no slit: a hole whose points all lie within w/4 of its boundary would have
+  // an area below w/4 times its perimeter.
+  for (const Ring& hole : region.region[0].holes) EXPECT_GT(-signed_area(hole), rc.strut / 4 * perimeter(hole));
+  // The slits are filled: more material than the clipped openings alone leave.
+  Box2 inner{rc.border, rc.border, rc.width() - rc.border, height - rc.border};
+  double clipped = rc.width() * height;
+  for (const SheetCell& cell : cells) clipped -= clipped_area(mitred_inset(cell.ring, rc.strut / 2), inner);
+  EXPECT_GT(area(region.region), clipped + 1e-6);
 }
 
 TEST(SheetRegion, refuses_bad_strut_and_border_widths) {
