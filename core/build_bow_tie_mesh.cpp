@@ -181,8 +181,9 @@ class BowTieMeshBuilder {
       }
       // The vertex itself is a corner of the gap (border or unpaired faces): the gap splits
       // there into one polygon per run of moved corners.
-      // A run spanning more than a half turn around v would come out folded over: such a
-      // piece joins a neighbouring gap instead (see absorb_degenerate_gaps).
+      // A run spanning more than a half turn around v would come out folded over, and one
+      // along a bent border or seam stands upright on the surface: such a piece joins a
+      // neighbouring gap instead (see absorb_degenerate_gaps).
       std::rotate(keys.begin(), first_stay, keys.end());
       std::vector<Key> arc{stay};
       for (std::size_t i = 1; i <= keys.size(); ++i) {
@@ -193,7 +194,9 @@ class BowTieMeshBuilder {
         }
         if (arc.size() >= 3) {
           const std::size_t id = add_polygon(arc, FaceKind::gap);
-          polygons_[id].absorb = normal(arc) * surface_normal(v) <= 0;
+          const Vector n = normal(arc), surface = surface_normal(v);
+          // Folded over, or standing (nearly) upright on the surface: no area along it.
+          polygons_[id].absorb = n * surface <= 0.05 * std::sqrt(n.squared_length() * surface.squared_length());
         }
         arc.assign(1, stay);
       }

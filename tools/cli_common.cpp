@@ -1,0 +1,84 @@
+#include "tools/cli_common.h"
+
+#include "core/errors.h"
+#include "io/read_mesh.h"
+#include "io/write_mesh.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <ostream>
+
+namespace auxmesh::cli {
+
+Mesh load_mesh(const std::filesystem::path& file, const MeshCheckOptions& options) {
+  return build_checked_mesh(read_polygon_soup(file), file.string(), options);
+}
+
+void add_extract_options(CLI::App& command, ExtractOptions& options) {
+  PairingOptions& p = options.pairing;
+  command.add_option("--restarts", p.restarts, "searches from random start quads; the best is kept")
+      ->capture_default_str()->check(CLI::Range(1, 1000000));
+  command.add_option("--seed", p.seed, "seed of the random starts (same seed, same output)")->capture_default_str();
+  auto* start = command.add_option("--start-face", p.start_face, "face index the first search starts from");
+  command.add_option("--pair-face", p.pair_face, "edge neighbour of --start-face to pair it with")->needs(start);
+  command.add_option("--shared-attraction", options.merge.shared_attraction,
+                     "fraction of the shared edge its ends move towards each other, in (0, 1/2)")
+      ->capture_default_str();
+  command.add_option("--opposite-attraction", options.merge.opposite_attraction,
+                     "fraction of the opposite edges their ends move towards each other, in (0, 1/2)")
+      ->capture_default_str();
+}
+
+void check_output_path(const std::filesystem::path& input, const std::filesystem::path& output,
+                       std::initializer_list<const char*> allowed) {
+  std::string ext = output.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (std::find(allowed.begin(), allowed.end(), ext) == allowed.end()) {
+    std::string list;
+    for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+    throw InvalidInputError(output.string() + ": unknown output format '" + ext + "' (use " + list + ")");
+  }
+  std::error_code ec;
+  if (std::filesystem::equivalent(input, output, ec))
+    throw InvalidInputError(output.string() + ": the output would overwrite the input");
+}
+
+nlohmann::json extraction_report(const ExtractResult& r) {
+  return {{"quads", r.pairing.quads},
+          {"paired_quads", r.pairing.paired_quads},
+          {"internally_paired_quads", r.pairing.internally_paired_quads},
+          {"bow_ties", r.bow_tie_faces},
+          {"internal_bow_ties", r.internal_bow_tie_faces},
+          {"gap_faces", r.gap_faces},
+          {"restarts", r.pairing.restarts},
+          {"seed", r.pairing.seed},
+          {"seconds", r.seconds}};
+}
+
+void print_extraction_table(std::ostream& out, const std::string& name, const ExtractResult& r) {
+  auto percent = [&](std::size_t n) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, " (%.1f%%)", r.pairing.quads ? 100.0 * n / r.pairing.quads : 0.0);
+    return std::string(buffer);
+  };
+  char time[32];
+  std::snprintf(time, sizeof time, "%.3f s", r.seconds);
+  out << name << "\n"
+      << "  quads                    " << r.pairing.quads << "\n"
+      << "  paired quads             " << r.pairing.paired_quads << percent(r.pairing.paired_quads) << "\n"
+      << "  internally paired quads  " << r.pairing.internally_paired_quads
+      << percent(r.pairing.internally_paired_quads) << "\n"
+      << "  bow ties                 " << r.bow_tie_faces << "\n"
+      << "  internal bow ties        " << r.internal_bow_tie_faces << "\n"
+      << "  gap faces                " << r.gap_faces << "\n"
+      << "  restarts                 " << r.pairing.restarts << " (kept run " << r.pairing.best_restart + 1
+      << "), seed " << r.pairing.seed << "\n"
+      << "  time                     " << time << " (search and bow tie mesh)\n";
+}
+
+void write_report(const std::filesystem::path& file, const nlohmann::json& report) {
+  write_file_atomically(file, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
+}
+
+}  // namespace auxmesh::cli

@@ -1,0 +1,35 @@
+// What several subcommands share: loading a checked mesh, the extraction options and the
+// extraction part of reports.
+#pragma once
+
+#include "core/extract_bow_ties.h"
+#include "core/mesh_check.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+namespace auxmesh::cli {
+
+// Reads and checks a mesh file; errors name the file.
+Mesh load_mesh(const std::filesystem::path& file, const MeshCheckOptions& options);
+
+// Adds --restarts, --seed, --start-face, --pair-face, --shared-attraction, --opposite-attraction.
+void add_extract_options(CLI::App& command, ExtractOptions& options);
+
+// Refuses an output path that is the input, or whose extension is not one of `allowed`
+// (lower case, with the dot), before any work is done.
+void check_output_path(const std::filesystem::path& input, const std::filesystem::path& output,
+                       std::initializer_list<const char*> allowed);
+
+// The extraction keys of every report (the paper's Table 2 and more).
+nlohmann::json extraction_report(const ExtractResult& result);
+void print_extraction_table(std::ostream& out, const std::string& name, const ExtractResult& result);
+
+// Writes a JSON report atomically.
+void write_report(const std::filesystem::path& file, const nlohmann::json& report);
+
+}  // namespace auxmesh::cli
