@@ -39,9 +39,16 @@ void check_output_path(const std::filesystem::path& input, const std::filesystem
     for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
     throw InvalidInputError(output.string() + ": unknown output format '" + ext + "' (use " + list + ")");
   }
+  check_output_folder(output);
   std::error_code ec;
   if (std::filesystem::equivalent(input, output, ec))
     throw InvalidInputError(output.string() + ": the output would overwrite the input");
+}
+
+void check_output_folder(const std::filesystem::path& file) {
+  const std::filesystem::path folder = file.parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw IOError(file.string() + ": folder " + folder.string() + " does not exist");
 }
 
 nlohmann::json extraction_report(const ExtractResult& r) {

@@ -25,6 +25,9 @@ void add_extract_options(CLI::App& command, ExtractOptions& options);
 void check_output_path(const std::filesystem::path& input, const std::filesystem::path& output,
                        std::initializer_list<const char*> allowed);
 
+// Refuses, before any work is done, a file to be written into a folder that does not exist.
+void check_output_folder(const std::filesystem::path& file);
+
 // The extraction keys of every report (the paper's Table 2 and more).
 nlohmann::json extraction_report(const ExtractResult& result);
 void print_extraction_table(std::ostream& out, const std::string& name, const ExtractResult& result);

@@ -16,6 +16,7 @@ struct ExtractCommand {
 
   void run() const {
     check_output_path(input, output, {".obj", ".ply", ".off"});
+    if (!report.empty()) check_output_folder(report);
     const Mesh quads = load_mesh(input, check);
     const ExtractResult result = extract_bow_ties(quads, extract);
     print_extraction_table(std::cerr, input.string(), result);
