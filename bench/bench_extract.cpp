@@ -15,10 +15,10 @@
 namespace auxmesh {
 namespace {
 
+// quads_per_second: quads processed per CPU second (1 / that = seconds per quad).
 void report_per_quad(benchmark::State& state, std::size_t quads) {
   state.counters["quads"] = double(quads);
-  state.counters["us_per_quad"] = benchmark::Counter(
-      double(quads) * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["quads_per_second"] = benchmark::Counter(double(quads), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // One restart of the search on a square-ish torus grid of about state.range(0) quads.
