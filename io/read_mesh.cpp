@@ -1,8 +1,8 @@
 #include "io/read_mesh.h"
 
-#include "io/mesh_format.h"
+#include "io/read_mesh_format.h"
 #include "io/read_formats.h"
-#include "io/text_scanner.h"
+#include "io/read_text_scanner.h"
 
 #include <algorithm>
 #include <cctype>

@@ -2,7 +2,7 @@
 // materials and smoothing groups are skipped. Face corners may be v, v/vt, v//vn or v/vt/vn;
 // negative indices count back from the last vertex read so far.
 #include "io/read_formats.h"
-#include "io/text_scanner.h"
+#include "io/read_text_scanner.h"
 
 #include <cstdint>
 #include <string>

@@ -2,7 +2,7 @@
 // or face record ends with its last coordinate or index: what follows on that line (normals,
 // colours, texture coordinates of NOFF / COFF / STOFF) is skipped.
 #include "io/read_formats.h"
-#include "io/text_scanner.h"
+#include "io/read_text_scanner.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,7 +1,7 @@
 // PLY, ASCII or binary (either byte order). Only vertex x, y, z and the face list
 // vertex_indices (or vertex_index) are kept; every other element and property is read past.
 #include "io/read_formats.h"
-#include "io/text_scanner.h"
+#include "io/read_text_scanner.h"
 
 #include <algorithm>
 #include <array>

@@ -2,7 +2,7 @@
 // a binary file is exactly 84 + 50 n bytes for the n triangles its header declares.
 // Corners are welded into shared vertices by exact coordinates (+0 and -0 are the same).
 #include "io/read_formats.h"
-#include "io/text_scanner.h"
+#include "io/read_text_scanner.h"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
 #include "io/write_mesh.h"
 
 #include "core/errors.h"
-#include "io/mesh_format.h"
+#include "io/read_mesh_format.h"
 #include "io/write_formats.h"
 
 #include <fcntl.h>

@@ -185,6 +185,33 @@ TEST(MeshCheck, checks_run_in_the_documented_order) {
   refused(soup, {"face 2 has 3 corners"});
 }
 
+// ---------------------------------------------------------------- broken files, end to end
+
+TEST(MeshCheckFiles, small_broken_files_are_refused_naming_file_and_element) {
+  const std::string square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+  const std::string two_squares = square + "v 2 0 0\nv 2 1 0\n";  // vertices 4 (2,0) and 5 (2,1)
+  const std::pair<std::string, std::string> cases[] = {
+      {square, "the mesh has no faces"},
+      {"v 0 0 0\nv 1 nan 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", "vertex 1 has a non-finite coordinate"},
+      {two_squares + "f 1 2 3 4\nf 2 5 3\n", "face 1 has 3 corners: the mesh must be pure quads"},
+      {two_squares + "v 1 0 1\nv 1 1 1\nf 1 2 3 4\nf 2 5 6 3\nf 2 3 8 7\n", "edge (1, 2) is shared by 3 faces"},
+      {two_squares + "v 3 1 0\nv 3 2 0\nv 2 2 0\nf 1 2 3 4\nf 3 7 8 9\n", "vertex 2 is a non-manifold vertex"},
+      {two_squares + "f 1 2 3 4\nf 3 6 5 2\n", "faces 0 and 1 disagree in orientation across edge (1, 2)"},
+      {two_squares + "f 1 2 3 4\nf 2 5 6 3\nf 3 4 1 2\n", "faces 0 and 2 have the same vertices"},
+      {two_squares + "f 1 2 3 4\nf 2 5 5 3\n", "face 1 (1, 4, 4, 2) repeats vertex 4"},
+      {two_squares + "v 3 0 0\nf 1 2 3 4\nf 2 5 7 5\n", "repeats vertex 4"},
+      {two_squares + "v 3 0 0\nv 4 0 0\nf 1 2 3 4\nf 2 5 7 8\n", "face 1 (1, 4, 6, 7) has area 0"},
+  };
+  mesh_testing::ScratchFolder folder;
+  int number = 0;
+  for (const auto& [contents, reason] : cases) {
+    const auto file = folder.write("broken" + std::to_string(number++) + ".obj", contents);
+    const std::string message =
+        expect_refused([&] { build_checked_mesh(read_polygon_soup(file), file.string()); }, {reason});
+    EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+  }
+}
+
 // ---------------------------------------------------------------- shared real-world files
 
 struct SharedQuadMesh {

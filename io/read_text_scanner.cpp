@@ -1,4 +1,4 @@
-#include "io/text_scanner.h"
+#include "io/read_text_scanner.h"
 
 #include "core/errors.h"
 
