@@ -35,41 +35,37 @@ PolygonSoup disjoint_union(PolygonSoup a, const PolygonSoup& b) {
   return a;
 }
 
+// Every count of a TopologyStats but faces by size.
+struct Counts {
+  std::size_t vertices, edges, faces, components, boundary_loops;
+  long euler_characteristic, genus;
+};
+
+void expect_counts(const TopologyStats& stats, const Counts& expected) {
+  EXPECT_EQ(stats.vertices, expected.vertices);
+  EXPECT_EQ(stats.edges, expected.edges);
+  EXPECT_EQ(stats.faces, expected.faces);
+  EXPECT_EQ(stats.components, expected.components);
+  EXPECT_EQ(stats.boundary_loops, expected.boundary_loops);
+  EXPECT_EQ(stats.euler_characteristic, expected.euler_characteristic);
+  EXPECT_EQ(stats.genus, expected.genus);
+}
+
 TEST(MeshTopology, cube_is_a_closed_sphere) {
   const TopologyStats stats = topology_stats(checked(cube_soup()));
-  EXPECT_EQ(stats.vertices, 8u);
-  EXPECT_EQ(stats.edges, 12u);
-  EXPECT_EQ(stats.faces, 6u);
+  expect_counts(stats, {8, 12, 6, 1, 0, 2, 0});
   EXPECT_EQ(stats.faces_by_size, (std::map<std::size_t, std::size_t>{{4, 6}}));
-  EXPECT_EQ(stats.components, 1u);
-  EXPECT_EQ(stats.boundary_loops, 0u);
-  EXPECT_EQ(stats.euler_characteristic, 2);
-  EXPECT_EQ(stats.genus, 0);
 }
 
 TEST(MeshTopology, grid_is_a_disk_and_a_hole_adds_a_loop) {
-  const TopologyStats grid = topology_stats(checked(grid_soup(3, 2)));
-  EXPECT_EQ(grid.vertices, 12u);
-  EXPECT_EQ(grid.edges, 17u);
-  EXPECT_EQ(grid.boundary_loops, 1u);
-  EXPECT_EQ(grid.euler_characteristic, 1);
-  EXPECT_EQ(grid.genus, 0);
-
+  expect_counts(topology_stats(checked(grid_soup(3, 2))), {12, 17, 6, 1, 1, 1, 0});
   PolygonSoup annulus = grid_soup(3, 3);
   annulus.faces.erase(annulus.faces.begin() + 4);  // the middle quad
-  const TopologyStats stats = topology_stats(checked(annulus));
-  EXPECT_EQ(stats.boundary_loops, 2u);
-  EXPECT_EQ(stats.euler_characteristic, 0);
-  EXPECT_EQ(stats.genus, 0);
+  expect_counts(topology_stats(checked(annulus)), {16, 24, 8, 1, 2, 0, 0});
 }
 
 TEST(MeshTopology, torus_has_genus_one) {
-  const TopologyStats stats = topology_stats(checked(torus_soup(6, 4)));
-  EXPECT_EQ(stats.vertices, 24u);
-  EXPECT_EQ(stats.edges, 48u);
-  EXPECT_EQ(stats.boundary_loops, 0u);
-  EXPECT_EQ(stats.euler_characteristic, 0);
-  EXPECT_EQ(stats.genus, 1);
+  expect_counts(topology_stats(checked(torus_soup(6, 4))), {24, 48, 24, 1, 0, 0, 1});
 }
 
 TEST(MeshTopology, genus_and_loops_add_up_over_components) {
