@@ -39,11 +39,8 @@ struct Polygon {
 
 // Removes cyclically repeated neighbours (a, a) so that identified corners count once.
 void remove_repeats(std::vector<Key>& keys) {
-  std::vector<Key> out;
-  for (Key k : keys)
-    if (out.empty() || out.back() != k) out.push_back(k);
-  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
-  keys.swap(out);
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  while (keys.size() > 1 && keys.front() == keys.back()) keys.pop_back();
 }
 
 bool has_repeated_key(std::vector<Key> keys) {
@@ -167,11 +164,13 @@ class BowTieMeshBuilder {
   }
 
   void add_vertex_gaps() {
+    std::vector<Halfedge> corners;
     for (Vertex v : in_.vertices()) {
       if (in_.is_isolated(v)) continue;
       std::vector<Key> keys;
       if (in_.is_border(v)) keys.push_back(vertex_key(v));
-      for (Halfedge h : internal::incoming_ccw(in_, v)) keys.push_back(corner_key(in_.face(h), v));
+      internal::incoming_ccw(in_, v, corners);
+      for (Halfedge h : corners) keys.push_back(corner_key(in_.face(h), v));
       remove_repeats(keys);
       const Key stay = vertex_key(v);
       const auto first_stay = std::find(keys.begin(), keys.end(), stay);
@@ -235,9 +234,10 @@ class BowTieMeshBuilder {
   // On a border vertex where the two faces' corners meet (the end of a wall), the two border
   // edge gaps form half an internal bow tie: one gap face instead of two slivers.
   void join_border_edge_gaps() {
+    std::vector<Halfedge> corners;
     for (Vertex v : in_.vertices()) {
       if (!in_.is_border(v) || in_.degree(v) != 3) continue;
-      const auto corners = internal::incoming_ccw(in_, v);
+      internal::incoming_ccw(in_, v, corners);
       if (corners.size() != 2) continue;
       const Key a = corner_key(in_.face(corners[0]), v), b = corner_key(in_.face(corners[1]), v);
       if (a != b || a >= vertex_key_base_) continue;

@@ -20,8 +20,8 @@ bool on_shared_edge(const Mesh& mesh, const BowTieUp& up, Halfedge h) {
   return u != Halfedge() && mesh.edge(u) == mesh.edge(h);
 }
 
-std::vector<Halfedge> incoming_ccw(const Mesh& mesh, Vertex v) {
-  std::vector<Halfedge> result;
+void incoming_ccw(const Mesh& mesh, Vertex v, std::vector<Halfedge>& result) {
+  result.clear();
   // Start at a face whose clockwise neighbour is the border, if any.
   Halfedge start = mesh.halfedge(v);  // incoming; CGAL keeps a border one here if v is on the border
   if (mesh.is_border(start)) start = mesh.prev(mesh.opposite(start));
@@ -32,7 +32,6 @@ std::vector<Halfedge> incoming_ccw(const Mesh& mesh, Vertex v) {
     if (mesh.is_border(across)) break;
     h = mesh.prev(across);
   } while (h != start);
-  return result;
 }
 
 namespace {
@@ -47,9 +46,11 @@ Vertex upper_opposite_corner(const Mesh& mesh, Face f, Halfedge h) {
 
 std::vector<InternalBowTieSite> find_internal_bow_tie_sites(const Mesh& mesh, const BowTieUp& up) {
   std::vector<InternalBowTieSite> sites;
+  std::vector<Halfedge> corners;
+  corners.reserve(8);
   for (Vertex v : mesh.vertices()) {
     if (mesh.is_border(v) || mesh.degree(v) != 4) continue;
-    const std::vector<Halfedge> corners = incoming_ccw(mesh, v);
+    incoming_ccw(mesh, v, corners);
     Halfedge move[4];
     bool all_paired = true;
     for (int i = 0; i < 4; ++i) {

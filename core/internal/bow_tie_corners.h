@@ -21,7 +21,8 @@ bool on_shared_edge(const Mesh& mesh, const BowTieUp& up, Halfedge h);
 
 // The halfedges with target v, one per incident face, in counter-clockwise order around v (as
 // seen from outside). For a border vertex the list starts with the face just after the border.
-std::vector<Halfedge> incoming_ccw(const Mesh& mesh, Vertex v);
+// Fills `out` (cleared first; reused to spare allocations on hot paths).
+void incoming_ccw(const Mesh& mesh, Vertex v, std::vector<Halfedge>& out);
 
 // An internal bow tie: it forms around interior vertex `center` (valence 4) from the two
 // "edge gaps" of edges `edges[0]` and `edges[1]`, where the opposite-edge corners of four bow
