@@ -325,6 +325,13 @@ class BowTieMeshBuilder {
     auto origin_fraction = out.add_property_map<Vertex, double>(prop::origin_fraction, 0.0).first;
     std::vector<Vertex> vertex_of(vertex_key_base_ + in_.num_vertices(), Vertex());
     std::vector<Vertex> corners;
+    std::size_t faces = 0, corner_count = 0;
+    for (const Polygon& p : polygons_) {
+      faces += p.alive ? 1 : 0;
+      corner_count += p.alive ? p.keys.size() : 0;
+    }
+    // Every output vertex has degree 3 or more, so it is a corner of 3 faces or more.
+    out.reserve(corner_count / 3 + in_.number_of_vertices(), corner_count / 2 + in_.number_of_edges(), faces);
     for (std::size_t i = 0; i < polygons_.size(); ++i) {
       const Polygon& p = polygons_[i];
       if (!p.alive) continue;
