@@ -39,11 +39,8 @@ struct Polygon {
 
 // Removes cyclically repeated neighbours (a, a) so that identified corners count once.
 void remove_repeats(std::vector<Key>& keys) {
-  std::vector<Key> out;
-  for (Key k : keys)
-    if (out.empty() || out.back() != k) out.push_back(k);
-  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
-  keys.swap(out);
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  while (keys.size() > 1 && keys.front() == keys.back()) keys.pop_back();
 }
 
 bool has_repeated_key(std::vector<Key> keys) {
@@ -167,11 +164,13 @@ class BowTieMeshBuilder {
   }
 
   void add_vertex_gaps() {
+    std::vector<Halfedge> corners;
     for (Vertex v : in_.vertices()) {
       if (in_.is_isolated(v)) continue;
       std::vector<Key> keys;
       if (in_.is_border(v)) keys.push_back(vertex_key(v));
-      for (Halfedge h : internal::incoming_ccw(in_, v)) keys.push_back(corner_key(in_.face(h), v));
+      internal::incoming_ccw(in_, v, corners);
+      for (Halfedge h : corners) keys.push_back(corner_key(in_.face(h), v));
       remove_repeats(keys);
       const Key stay = vertex_key(v);
       const auto first_stay = std::find(keys.begin(), keys.end(), stay);
@@ -181,8 +180,9 @@ class BowTieMeshBuilder {
       }
       // The vertex itself is a corner of the gap (border or unpaired faces): the gap splits
       // there into one polygon per run of moved corners.
-      // A run spanning more than a half turn around v would come out folded over: such a
-      // piece joins a neighbouring gap instead (see absorb_degenerate_gaps).
+      // A run spanning more than a half turn around v would come out folded over, and one
+      // along a bent border or seam stands upright on the surface: such a piece joins a
+      // neighbouring gap instead (see absorb_degenerate_gaps).
       std::rotate(keys.begin(), first_stay, keys.end());
       std::vector<Key> arc{stay};
       for (std::size_t i = 1; i <= keys.size(); ++i) {
@@ -193,7 +193,9 @@ class BowTieMeshBuilder {
         }
         if (arc.size() >= 3) {
           const std::size_t id = add_polygon(arc, FaceKind::gap);
-          polygons_[id].absorb = normal(arc) * surface_normal(v) <= 0;
+          const Vector n = normal(arc), surface = surface_normal(v);
+          // Folded over, or standing (nearly) upright on the surface: no area along it.
+          polygons_[id].absorb = n * surface <= 0.05 * std::sqrt(n.squared_length() * surface.squared_length());
         }
         arc.assign(1, stay);
       }
@@ -232,9 +234,10 @@ class BowTieMeshBuilder {
   // On a border vertex where the two faces' corners meet (the end of a wall), the two border
   // edge gaps form half an internal bow tie: one gap face instead of two slivers.
   void join_border_edge_gaps() {
+    std::vector<Halfedge> corners;
     for (Vertex v : in_.vertices()) {
       if (!in_.is_border(v) || in_.degree(v) != 3) continue;
-      const auto corners = internal::incoming_ccw(in_, v);
+      internal::incoming_ccw(in_, v, corners);
       if (corners.size() != 2) continue;
       const Key a = corner_key(in_.face(corners[0]), v), b = corner_key(in_.face(corners[1]), v);
       if (a != b || a >= vertex_key_base_) continue;
@@ -322,6 +325,13 @@ class BowTieMeshBuilder {
     auto origin_fraction = out.add_property_map<Vertex, double>(prop::origin_fraction, 0.0).first;
     std::vector<Vertex> vertex_of(vertex_key_base_ + in_.num_vertices(), Vertex());
     std::vector<Vertex> corners;
+    std::size_t faces = 0, corner_count = 0;
+    for (const Polygon& p : polygons_) {
+      faces += p.alive ? 1 : 0;
+      corner_count += p.alive ? p.keys.size() : 0;
+    }
+    // Every output vertex has degree 3 or more, so it is a corner of 3 faces or more.
+    out.reserve(corner_count / 3 + in_.number_of_vertices(), corner_count / 2 + in_.number_of_edges(), faces);
     for (std::size_t i = 0; i < polygons_.size(); ++i) {
       const Polygon& p = polygons_[i];
       if (!p.alive) continue;
