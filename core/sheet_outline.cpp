@@ -105,7 +105,8 @@ class CrossingFinder {
     Segment sa = segment(a), sb = segment(b);
     if (!CGAL::do_intersect(sa, sb)) return;
     if (a.ring != b.ring) {
-      throw InvalidInputError(source_ + ": " + rings_[a.ring].name + " and " + rings_[b.ring].name +
+      std::size_t first = std::min(a.ring, b.ring), second = std::max(a.ring, b.ring);
+      throw InvalidInputError(source_ + ": " + rings_[first].name + " and " + rings_[second].name +
                               " cross or touch " + where(ring_of(a)[a.index]));
     }
     std::size_t n = ring_of(a).size();

@@ -4,10 +4,11 @@
 #include "core/errors.h"
 #include "core/sheet.h"
 #include "core/solid_check.h"
-#include "io/mesh_format.h"
+#include "io/read_mesh_format.h"
 #include "io/read_svg_outline.h"
 #include "io/write_mesh.h"
 #include "io/write_svg.h"
+#include "tools/cli_common.h"
 #include "tools/commands.h"
 
 #include <nlohmann/json.hpp>
@@ -33,17 +34,6 @@ struct SheetArguments {
 };
 
 bool writes_svg(const std::string& output) { return lowercase_extension(output) == ".svg"; }
-
-// Refuses what cannot be written before any work is done.
-void check_output(const std::string& output) {
-  if (writes_svg(output)) return;
-  MeshFormat format = mesh_format_of(output);
-  if (format == MeshFormat::three_mf)
-    throw InvalidInputError(output + ": 3MF output of sheets is not available in this build (use .stl)");
-  if (format == MeshFormat::unknown)
-    throw InvalidInputError(output + ": cannot write '" + lowercase_extension(output) +
-                            "' files (sheet writes .stl, .obj, .off, .ply and .svg)");
-}
 
 PolygonWithHoles read_outline(const SheetArguments& arguments) {
   bool rectangle = arguments.width_mm || arguments.height_mm;
@@ -106,17 +96,16 @@ nlohmann::json report_of(const SheetResult& sheet, const SolidCheck& check, cons
 
 void run_sheet(SheetArguments& arguments) {
   auto start = std::chrono::steady_clock::now();
-  check_output(arguments.output);
+  // 3MF: not yet (io/write_3mf is the lattice command's); the lead adds it to this list.
+  check_output_path(arguments.outline, arguments.output, {".stl", ".obj", ".off", ".ply", ".svg"});
+  if (!arguments.report.empty()) check_output_folder(arguments.report);
   arguments.sheet.grade = grading_from_string(arguments.grade);
   arguments.sheet.border_mm = arguments.border_mm;
   PolygonWithHoles outline = read_outline(arguments);
   SheetResult sheet = make_sheet(outline, arguments.sheet);
   SolidCheck check = check_solid(sheet.solid);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!arguments.report.empty()) {
-    nlohmann::json report = report_of(sheet, check, arguments, seconds);
-    write_file_atomically(arguments.report, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
-  }
+  if (!arguments.report.empty()) write_report(arguments.report, report_of(sheet, check, arguments, seconds));
   if (!check.printable())
     throw TopologyError(arguments.output + ": not written: the extruded sheet failed the solid check (see the report)");
   if (writes_svg(arguments.output)) write_svg(sheet.region, arguments.output);
