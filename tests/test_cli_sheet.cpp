@@ -1,0 +1,152 @@
+// `auxmesh sheet`, run as a user would: outputs, the report, refusals that leave no file,
+// and the STL checked by admesh and PrusaSlicer when they are installed.
+#include "core/sheet_outline.h"
+#include "io/read_svg_outline.h"
+#include "mesh_test_helpers.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <regex>
+
+namespace auxmesh {
+namespace {
+
+using mesh_testing::file_bytes;
+using mesh_testing::run_command;
+using mesh_testing::ScratchFolder;
+
+std::string sheet(const std::string& arguments) { return std::string(AUXMESH_BINARY) + " sheet " + arguments; }
+
+nlohmann::json read_report(const std::filesystem::path& file) { return nlohmann::json::parse(file_bytes(file)); }
+
+// The number after "label" in a tool's output, or NaN.
+double number_after(const std::string& text, const std::string& label) {
+  std::smatch match;
+  if (!std::regex_search(text, match, std::regex(label + R"(\s*[:=]?\s*(-?[0-9.]+))"))) return NAN;
+  return std::stod(match[1]);
+}
+
+const char* const leaf_svg =
+    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"120mm\" height=\"80mm\" viewBox=\"0 0 120 80\">\n"
+    "  <g transform=\"translate(60 40)\">\n"
+    "    <path d=\"M -50 0 C -30 -45 30 -45 50 0 Q 0 60 -50 0 Z\"/>\n"
+    "    <circle cx=\"5\" cy=\"-2\" r=\"8\"/>\n"
+    "  </g>\n"
+    "</svg>\n";
+
+TEST(CliSheet, rectangle_to_stl_with_a_report_of_the_lattice_and_sheet_keys) {
+  ScratchFolder folder;
+  auto stl = folder.file("sheet.stl"), report = folder.file("sheet.json");
+  auto result = run_command(sheet("-o '" + stl.string() + "' --width 41 --height 31 --cell 10 --aspect 1 --report '" +
+                                  report.string() + "'"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  nlohmann::json r = read_report(report);
+  for (const char* key : {"closed", "manifold", "bounds_volume", "outward_oriented"}) EXPECT_TRUE(r[key]) << key;
+  EXPECT_FALSE(r["self_intersecting"]);
+  EXPECT_EQ(r["components"], 1);
+  EXPECT_TRUE(r["repairs"].is_array());
+  EXPECT_GT(r["seconds"].get<double>(), 0);
+  EXPECT_EQ(r["strut_width_mm"], 1.0);
+  EXPECT_EQ(r["strut_thickness_mm"], 1.2);
+  EXPECT_EQ(r["bow_ties"], 12);
+  EXPECT_EQ(r["internal_bow_ties"], 6);
+  EXPECT_DOUBLE_EQ(r["min_cell_mm"].get<double>(), 10);
+  EXPECT_DOUBLE_EQ(r["max_cell_mm"].get<double>(), 10);
+  EXPECT_DOUBLE_EQ(r["outline_area_mm2"].get<double>(), 41 * 31);
+  double material = r["material_area_mm2"];
+  EXPECT_NEAR(r["porosity"].get<double>(), 1 - material / (41 * 31), 1e-12);
+  EXPECT_NEAR(r["volume_mm3"].get<double>(), 1.2 * material, 1e-6 * material);
+  // Binary STL: 84 bytes of header and count, 50 per triangle.
+  EXPECT_EQ(std::filesystem::file_size(stl), 84u + 50u * r["triangles"].get<std::size_t>());
+}
+
+TEST(CliSheet, svg_output_holds_the_region_in_millimetres) {
+  ScratchFolder folder;
+  auto out = folder.file("cut.svg"), report = folder.file("cut.json");
+  auto result = run_command(sheet("-o '" + out.string() + "' --width 61 --height 41 --cell 10 --angle 15 --report '" +
+                                  report.string() + "'"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::string text = file_bytes(out);
+  EXPECT_NE(text.find("mm\" height=\""), std::string::npos);
+  EXPECT_NE(text.find("fill-rule=\"evenodd\""), std::string::npos);
+  // Read back as an outline (the material's boundary and its openings): the same area.
+  PolygonWithHoles back = read_svg_outline(out);
+  nlohmann::json r = read_report(report);
+  EXPECT_NEAR(area(back), r["material_area_mm2"].get<double>(), 1e-6);
+  EXPECT_EQ(back.holes.size(), r["openings"].get<std::size_t>());
+}
+
+TEST(CliSheet, curved_svg_outline_to_an_stl_that_admesh_and_prusaslicer_accept) {
+  ScratchFolder folder;
+  auto outline = folder.write("leaf.svg", leaf_svg);
+  auto stl = folder.file("leaf.stl"), report = folder.file("leaf.json");
+  auto result = run_command(sheet("-o '" + stl.string() + "' --outline '" + outline.string() +
+                                  "' --cell 6 --cell-end 10 --grade radial --report '" + report.string() + "'"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  nlohmann::json r = read_report(report);
+  EXPECT_EQ(r["components"], 1);
+  EXPECT_FALSE(r["self_intersecting"]);
+  EXPECT_EQ(r["grade"], "radial");
+  EXPECT_LT(r["min_cell_mm"].get<double>(), r["max_cell_mm"].get<double>());
+
+  if (std::filesystem::exists("/usr/bin/admesh")) {
+    auto admesh = run_command("admesh '" + stl.string() + "'");
+    ASSERT_EQ(admesh.exit_code, 0) << admesh.output;
+    EXPECT_EQ(number_after(admesh.output, "Number of parts"), 1) << admesh.output;
+    EXPECT_EQ(number_after(admesh.output, "Total disconnected facets"), 0) << admesh.output;
+    EXPECT_EQ(number_after(admesh.output, "Degenerate facets"), 0) << admesh.output;
+    EXPECT_EQ(number_after(admesh.output, "Facets reversed"), 0) << admesh.output;
+    EXPECT_EQ(number_after(admesh.output, "Backwards edges"), 0) << admesh.output;
+    EXPECT_NEAR(number_after(admesh.output, "Volume"), r["volume_mm3"].get<double>(), 1e-3 * r["volume_mm3"].get<double>());
+  }
+  if (std::filesystem::exists("/usr/bin/prusa-slicer")) {
+    auto info = run_command("prusa-slicer --info '" + stl.string() + "'");
+    ASSERT_EQ(info.exit_code, 0) << info.output;
+    EXPECT_NE(info.output.find("manifold = yes"), std::string::npos) << info.output;
+    EXPECT_EQ(number_after(info.output, "number_of_parts"), 1) << info.output;
+  }
+}
+
+// One line on stderr that names the culprit, exit code 1, and neither output nor report.
+void expect_refused_without_output(const ScratchFolder& folder, const std::string& arguments, const std::string& fragment) {
+  auto out = folder.file("out.stl"), report = folder.file("out.json");
+  auto result = run_command(sheet("-o '" + out.string() + "' --report '" + report.string() + "' " + arguments));
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find(fragment), std::string::npos) << result.output;
+  EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(report));
+}
+
+TEST(CliSheet, malformed_or_empty_svg_outlines_are_refused_without_output) {
+  ScratchFolder folder;
+  auto empty = folder.write("empty.svg", "");
+  auto broken = folder.write("broken.svg", "<svg><path d=\"M 0 0 L 10 0 L 0 10 Z\"></svg>");
+  auto open = folder.write("open.svg", "<svg><path d=\"M 0 0 L 10 0 L 0 10\"/></svg>");
+  auto crossing = folder.write("crossing.svg", "<svg><path d=\"M 0 0 L 10 10 L 10 0 L 0 5 Z\"/></svg>");
+  expect_refused_without_output(folder, "--outline '" + empty.string() + "'", "empty.svg: line 1: not valid XML");
+  expect_refused_without_output(folder, "--outline '" + broken.string() + "'", "broken.svg: line 1: not valid XML");
+  expect_refused_without_output(folder, "--outline '" + open.string() + "'", "open.svg: no closed path");
+  expect_refused_without_output(folder, "--outline '" + crossing.string() + "'", "crossing.svg: <path> #1 crosses itself");
+  expect_refused_without_output(folder, "--outline '" + folder.file("missing.svg").string() + "'", "missing.svg: cannot open");
+}
+
+TEST(CliSheet, bad_options_are_refused_without_output) {
+  ScratchFolder folder;
+  expect_refused_without_output(folder, "--width 50", "--width and --height");
+  expect_refused_without_output(folder, "--width 50 --height -1", "--height must be a positive");
+  expect_refused_without_output(folder, "--width 50 --height 50 --outline x.svg", "--outline and --width/--height exclude");
+  expect_refused_without_output(folder, "--width 50 --height 50 --grade diagonal --cell-end 5", "--grade: unknown grading");
+  expect_refused_without_output(folder, "--width 50 --height 50 --grade x", "--grade needs --cell-end");
+  expect_refused_without_output(folder, "--width 50 --height 50 --border 0.5", "--border 0.5 mm");
+  expect_refused_without_output(folder, "--width 50 --height 50 --strut-width 9", "--strut-width 9 mm");
+  expect_refused_without_output(folder, "--width 50 --height 50 --thickness 0", "--thickness must be");
+  expect_refused_without_output(folder, "--width 50 --height 50 --cell 0.001", "--cell:");
+  auto result = run_command(sheet("-o '" + folder.file("sheet.step").string() + "' --width 50 --height 50"));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.output.find("sheet.step: unknown output format '.step'"), std::string::npos) << result.output;
+}
+
+}  // namespace
+}  // namespace auxmesh
