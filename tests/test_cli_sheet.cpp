@@ -18,7 +18,19 @@ using mesh_testing::ScratchFolder;
 
 std::string sheet(const std::string& arguments) { return std::string(AUXMESH_BINARY) + " sheet " + arguments; }
 
-nlohmann::json read_report(const std::filesystem::path& file) { return nlohmann::json::parse(file_bytes(file)); }
+// Runs `auxmesh sheet -o folder/output ... --report folder/report.json`; the report, or null.
+struct SheetRun {
+  std::filesystem::path output;
+  mesh_testing::CommandResult result;
+  nlohmann::json report;
+};
+SheetRun run_sheet(const ScratchFolder& folder, const std::string& output, const std::string& arguments) {
+  SheetRun run{folder.file(output), {}, nullptr};
+  auto report = folder.file("report.json");
+  run.result = run_command(sheet("-o '" + run.output.string() + "' " + arguments + " --report '" + report.string() + "'"));
+  if (std::filesystem::exists(report)) run.report = nlohmann::json::parse(file_bytes(report));
+  return run;
+}
 
 // The number after "label" in a tool's output, or NaN.
 double number_after(const std::string& text, const std::string& label) {
@@ -37,11 +49,9 @@ const char* const leaf_svg =
 
 TEST(CliSheet, rectangle_to_stl_with_a_report_of_the_lattice_and_sheet_keys) {
   ScratchFolder folder;
-  auto stl = folder.file("sheet.stl"), report = folder.file("sheet.json");
-  auto result = run_command(sheet("-o '" + stl.string() + "' --width 41 --height 31 --cell 10 --aspect 1 --report '" +
-                                  report.string() + "'"));
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  nlohmann::json r = read_report(report);
+  SheetRun run = run_sheet(folder, "sheet.stl", "--width 41 --height 31 --cell 10 --aspect 1");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const nlohmann::json& r = run.report;
   for (const char* key : {"closed", "manifold", "bounds_volume", "outward_oriented"}) EXPECT_TRUE(r[key]) << key;
   EXPECT_FALSE(r["self_intersecting"]);
   EXPECT_EQ(r["components"], 1);
@@ -58,33 +68,29 @@ TEST(CliSheet, rectangle_to_stl_with_a_report_of_the_lattice_and_sheet_keys) {
   EXPECT_NEAR(r["porosity"].get<double>(), 1 - material / (41 * 31), 1e-12);
   EXPECT_NEAR(r["volume_mm3"].get<double>(), 1.2 * material, 1e-6 * material);
   // Binary STL: 84 bytes of header and count, 50 per triangle.
-  EXPECT_EQ(std::filesystem::file_size(stl), 84u + 50u * r["triangles"].get<std::size_t>());
+  EXPECT_EQ(std::filesystem::file_size(run.output), 84u + 50u * r["triangles"].get<std::size_t>());
 }
 
 TEST(CliSheet, svg_output_holds_the_region_in_millimetres) {
   ScratchFolder folder;
-  auto out = folder.file("cut.svg"), report = folder.file("cut.json");
-  auto result = run_command(sheet("-o '" + out.string() + "' --width 61 --height 41 --cell 10 --angle 15 --report '" +
-                                  report.string() + "'"));
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  std::string text = file_bytes(out);
+  SheetRun run = run_sheet(folder, "cut.svg", "--width 61 --height 41 --cell 10 --angle 15");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  std::string text = file_bytes(run.output);
   EXPECT_NE(text.find("mm\" height=\""), std::string::npos);
   EXPECT_NE(text.find("fill-rule=\"evenodd\""), std::string::npos);
   // Read back as an outline (the material's boundary and its openings): the same area.
-  PolygonWithHoles back = read_svg_outline(out);
-  nlohmann::json r = read_report(report);
-  EXPECT_NEAR(area(back), r["material_area_mm2"].get<double>(), 1e-6);
-  EXPECT_EQ(back.holes.size(), r["openings"].get<std::size_t>());
+  PolygonWithHoles back = read_svg_outline(run.output);
+  EXPECT_NEAR(area(back), run.report["material_area_mm2"].get<double>(), 1e-6);
+  EXPECT_EQ(back.holes.size(), run.report["openings"].get<std::size_t>());
 }
 
 TEST(CliSheet, curved_svg_outline_to_an_stl_that_admesh_and_prusaslicer_accept) {
   ScratchFolder folder;
   auto outline = folder.write("leaf.svg", leaf_svg);
-  auto stl = folder.file("leaf.stl"), report = folder.file("leaf.json");
-  auto result = run_command(sheet("-o '" + stl.string() + "' --outline '" + outline.string() +
-                                  "' --cell 6 --cell-end 10 --grade radial --report '" + report.string() + "'"));
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  nlohmann::json r = read_report(report);
+  SheetRun run = run_sheet(folder, "leaf.stl", "--outline '" + outline.string() + "' --cell 6 --cell-end 10 --grade radial");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const nlohmann::json& r = run.report;
+  const std::filesystem::path& stl = run.output;
   EXPECT_EQ(r["components"], 1);
   EXPECT_FALSE(r["self_intersecting"]);
   EXPECT_EQ(r["grade"], "radial");
@@ -108,15 +114,25 @@ TEST(CliSheet, curved_svg_outline_to_an_stl_that_admesh_and_prusaslicer_accept) 
   }
 }
 
+TEST(CliSheet, estimate_works_on_the_sheet) {
+  if (run_command(std::string(AUXMESH_BINARY) + " --help").output.find("estimate") == std::string::npos)
+    GTEST_SKIP() << "this build has no `auxmesh estimate`";
+  ScratchFolder folder;
+  auto stl = folder.file("sheet.stl");
+  ASSERT_EQ(run_command(sheet("-o '" + stl.string() + "' --width 41 --height 31")).exit_code, 0);
+  auto estimate = run_command(std::string(AUXMESH_BINARY) + " estimate '" + stl.string() + "'");
+  EXPECT_EQ(estimate.exit_code, 0) << estimate.output;
+}
+
 // One line on stderr that names the culprit, exit code 1, and neither output nor report.
 void expect_refused_without_output(const ScratchFolder& folder, const std::string& arguments, const std::string& fragment) {
-  auto out = folder.file("out.stl"), report = folder.file("out.json");
-  auto result = run_command(sheet("-o '" + out.string() + "' --report '" + report.string() + "' " + arguments));
-  EXPECT_EQ(result.exit_code, 1) << result.output;
-  EXPECT_NE(result.output.find(fragment), std::string::npos) << result.output;
-  EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
-  EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_FALSE(std::filesystem::exists(report));
+  SheetRun run = run_sheet(folder, "out.stl", arguments);
+  const std::string& output = run.result.output;
+  EXPECT_EQ(run.result.exit_code, 1) << output;
+  EXPECT_NE(output.find(fragment), std::string::npos) << output;
+  EXPECT_EQ(std::count(output.begin(), output.end(), '\n'), 1) << output;
+  EXPECT_FALSE(std::filesystem::exists(run.output));
+  EXPECT_TRUE(run.report.is_null()) << "a report was written";
 }
 
 TEST(CliSheet, malformed_or_empty_svg_outlines_are_refused_without_output) {

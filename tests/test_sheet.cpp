@@ -35,12 +35,10 @@ std::array<Point2, 4> quad_corners(const Mesh& mesh, Face f) {
 // ---------------------------------------------------------------------------------------------
 // Graded grid
 
+Ring box_cover(double width, double height) { return {{0, 0}, {width, 0}, {width, height}, {0, height}}; }
+
 TEST(GradedGrid, uniform_grid_aligns_with_the_border_centre_line_and_pairs_columns) {
-  Ring cover{{0, 0}, {41, 0}, {41, 21}, {0, 21}};
-  GradedGridOptions options;
-  options.cell_mm = 10;
-  options.alignment_inset_mm = 0.5;
-  GradedGrid grid = make_graded_grid(cover, options);
+  GradedGrid grid = make_graded_grid(box_cover(41, 21), {.cell_mm = 10, .alignment_inset_mm = 0.5});
   EXPECT_EQ(grid.columns % 2, 0);
   EXPECT_EQ(grid.quads.number_of_faces(), std::size_t(grid.columns * grid.rows));
   EXPECT_DOUBLE_EQ(grid.neighbour_ratio, 1);
@@ -67,12 +65,7 @@ TEST(GradedGrid, uniform_grid_aligns_with_the_border_centre_line_and_pairs_colum
 }
 
 TEST(GradedGrid, x_grading_grows_cells_monotonically_with_a_constant_ratio) {
-  Ring cover{{0, 0}, {200, 0}, {200, 50}, {0, 50}};
-  GradedGridOptions options;
-  options.cell_mm = 5;
-  options.cell_end_mm = 10;
-  options.grade = Grading::x;
-  GradedGrid grid = make_graded_grid(cover, options);
+  GradedGrid grid = make_graded_grid(box_cover(200, 50), {.cell_mm = 5, .cell_end_mm = 10, .grade = Grading::x});
   // Quad widths along the first row: non-decreasing; 2.5 at x = 0, 5 at x = 200; inside
   // the graded range consecutive cells (two quads) grow by exp((10 - 5) / 200).
   std::vector<double> left, width;
@@ -111,11 +104,7 @@ TEST(GradedGrid, graded_axis_position_and_node_are_inverse) {
 
 TEST(GradedGrid, radial_grading_scales_quad_area_with_the_size_function) {
   Ring cover{{-50, -50}, {50, -50}, {50, 50}, {-50, 50}};
-  GradedGridOptions options;
-  options.cell_mm = 4;
-  options.cell_end_mm = 8;
-  options.grade = Grading::radial;
-  GradedGrid grid = make_graded_grid(cover, options);
+  GradedGrid grid = make_graded_grid(cover, {.cell_mm = 4, .cell_end_mm = 8, .grade = Grading::radial});
   double reach = 50 * std::sqrt(2.0);
   auto expected_size = [&](double r) { return r >= reach ? 8 : 4 + 4 * r / reach; };
   std::vector<std::pair<double, double>> radius_and_size;
@@ -142,11 +131,7 @@ TEST(GradedGrid, radial_grading_scales_quad_area_with_the_size_function) {
 }
 
 TEST(GradedGrid, angle_turns_the_grid_without_changing_its_quads) {
-  Ring cover{{0, 0}, {30, 0}, {30, 30}, {0, 30}};
-  GradedGridOptions options;
-  options.cell_mm = 6;
-  options.angle_deg = 30;
-  GradedGrid grid = make_graded_grid(cover, options);
+  GradedGrid grid = make_graded_grid(box_cover(30, 30), {.cell_mm = 6, .angle_deg = 30});
   auto c = quad_corners(grid.quads, Face(0));
   double angle = std::atan2(c[1].y - c[0].y, c[1].x - c[0].x) * 180 / std::numbers::pi;
   EXPECT_NEAR(angle, 30, 1e-9);
@@ -155,18 +140,10 @@ TEST(GradedGrid, angle_turns_the_grid_without_changing_its_quads) {
 }
 
 TEST(GradedGrid, refuses_steep_gradings_and_huge_grids) {
-  Ring cover{{0, 0}, {20, 0}, {20, 20}, {0, 20}};
-  GradedGridOptions steep;
-  steep.cell_mm = 2;
-  steep.cell_end_mm = 20;
-  steep.grade = Grading::x;
-  EXPECT_THROW(make_graded_grid(cover, steep), InvalidInputError);
-  GradedGridOptions tiny;
-  tiny.cell_mm = 0.001;
-  EXPECT_THROW(make_graded_grid(cover, tiny), InvalidInputError);
-  GradedGridOptions negative;
-  negative.cell_mm = -1;
-  EXPECT_THROW(make_graded_grid(cover, negative), InvalidInputError);
+  Ring cover = box_cover(20, 20);
+  EXPECT_THROW(make_graded_grid(cover, {.cell_mm = 2, .cell_end_mm = 20, .grade = Grading::x}), InvalidInputError);
+  EXPECT_THROW(make_graded_grid(cover, {.cell_mm = 0.001}), InvalidInputError);
+  EXPECT_THROW(make_graded_grid(cover, {.cell_mm = -1}), InvalidInputError);
   EXPECT_THROW(grading_from_string("diagonal"), InvalidInputError);
   EXPECT_EQ(grading_from_string("radial"), Grading::radial);
 }
@@ -576,48 +553,45 @@ void expect_monotone(std::vector<std::pair<Point2, double>> sizes, Along along, 
   }
 }
 
-TEST(Sheet, x_grading_grows_cells_across_the_stripes) {
+struct GradedSheet {
   SheetOptions options;
-  options.cell_mm = 6;
-  options.cell_end_mm = 12;
-  options.aspect = 1;
-  options.grade = Grading::x;
-  SheetResult sheet = make_sheet(rectangle_outline(150, 40), options);
-  auto sizes = graded_cells(sheet, options);
-  ASSERT_GT(sizes.size(), 50u);
-  expect_monotone(sizes, [](const Point2& p) { return p.x; }, 1e-9);
-  EXPECT_NEAR(sheet.min_cell_mm, 6, 0.6);
-  EXPECT_NEAR(sheet.max_cell_mm, 12, 1.2);
-  expect_sheet_solid(sheet, options);
+  SheetResult sheet;
+  std::vector<std::pair<Point2, double>> sizes;  // complete cells: centroid, size
+};
+
+// A graded sheet with square-pitched cells (aspect 1), checked for broken cells, neighbour
+// ratios and validity of the solid on the way.
+GradedSheet graded_sheet(Grading grade, double cell, double cell_end, double width, double height) {
+  GradedSheet graded;
+  graded.options.cell_mm = cell;
+  graded.options.cell_end_mm = cell_end;
+  graded.options.aspect = 1;
+  graded.options.grade = grade;
+  graded.sheet = make_sheet(rectangle_outline(width, height), graded.options);
+  graded.sizes = graded_cells(graded.sheet, graded.options);
+  EXPECT_GT(graded.sizes.size(), 30u);
+  expect_sheet_solid(graded.sheet, graded.options);
+  return graded;
 }
 
-TEST(Sheet, y_grading_grows_the_pitch_along_the_stripes) {
-  SheetOptions options;
-  options.cell_mm = 8;
-  options.cell_end_mm = 4;
-  options.aspect = 1;
-  options.grade = Grading::y;
-  SheetResult sheet = make_sheet(rectangle_outline(50, 120), options);
-  auto sizes = graded_cells(sheet, options);
-  ASSERT_GT(sizes.size(), 30u);
-  expect_monotone(sizes, [](const Point2& p) { return -p.y; }, 1e-9);  // shrinking upwards
-  EXPECT_NEAR(sheet.max_cell_mm, 8, 0.8);
-  EXPECT_NEAR(sheet.min_cell_mm, 4, 0.4);
-  expect_sheet_solid(sheet, options);
+TEST(Sheet, x_grading_grows_cells_across_the_stripes) {
+  GradedSheet g = graded_sheet(Grading::x, 6, 12, 150, 40);
+  expect_monotone(g.sizes, [](const Point2& p) { return p.x; }, 1e-9);
+  EXPECT_NEAR(g.sheet.min_cell_mm, 6, 0.6);
+  EXPECT_NEAR(g.sheet.max_cell_mm, 12, 1.2);
+}
+
+TEST(Sheet, y_grading_shrinks_the_pitch_along_the_stripes) {
+  GradedSheet g = graded_sheet(Grading::y, 8, 4, 50, 120);
+  expect_monotone(g.sizes, [](const Point2& p) { return -p.y; }, 1e-9);  // smaller upwards
+  EXPECT_NEAR(g.sheet.max_cell_mm, 8, 0.8);
+  EXPECT_NEAR(g.sheet.min_cell_mm, 4, 0.4);
 }
 
 TEST(Sheet, radial_grading_grows_cells_away_from_the_centre) {
-  SheetOptions options;
-  options.cell_mm = 5;
-  options.cell_end_mm = 10;
-  options.aspect = 1;
-  options.grade = Grading::radial;
-  SheetResult sheet = make_sheet(rectangle_outline(100, 100), options);
-  auto sizes = graded_cells(sheet, options);
-  ASSERT_GT(sizes.size(), 50u);
-  expect_monotone(sizes, [](const Point2& p) { return std::hypot(p.x - 50, p.y - 50); }, 0.05);
-  EXPECT_GT(sheet.max_cell_mm, 1.5 * sheet.min_cell_mm);
-  expect_sheet_solid(sheet, options);
+  GradedSheet g = graded_sheet(Grading::radial, 5, 10, 100, 100);
+  expect_monotone(g.sizes, [](const Point2& p) { return std::hypot(p.x - 50, p.y - 50); }, 0.05);
+  EXPECT_GT(g.sheet.max_cell_mm, 1.5 * g.sheet.min_cell_mm);
 }
 
 TEST(Sheet, turned_pattern_keeps_its_cells) {
