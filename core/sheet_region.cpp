@@ -1,8 +1,8 @@
 // Exact 2D construction of a sheet's material. Rather than a union of one rectangle per strut,
-// the material is the outline minus one opening per cell: the openings are pairwise disjoint
-// (a strut separates them), so they go into a polygon set without any Boolean work, and one
-// difference with the outline gives the whole region. The result is the same as the union of
-// the struts with mitred joints.
+// the material is the outline minus one opening per cell (the cell shrunk by half a strut): the
+// same region as the union of the struts with mitred joints. Openings are pairwise disjoint (a
+// strut separates them), so only those that meet the border or each other need exact Booleans;
+// the others become holes of the piece that holds them with no arithmetic at all.
 #include "core/sheet_region.h"
 
 #include "core/errors.h"
@@ -20,7 +20,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <list>
 #include <map>
 #include <sstream>
 
