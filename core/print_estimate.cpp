@@ -1,0 +1,70 @@
+#include "core/print_estimate.h"
+
+#include "core/errors.h"
+#include "core/slicer.h"
+#include "io/write_mesh.h"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace auxmesh {
+namespace {
+
+// A copy with every face split into a fan of triangles (the slicer reads triangles).
+Mesh fan_triangulated(const Mesh& mesh) {
+  Mesh out;
+  std::vector<Vertex> map(mesh.num_vertices());
+  for (Vertex v : mesh.vertices()) map[v.idx()] = out.add_vertex(mesh.point(v));
+  for (Face f : mesh.faces()) {
+    std::vector<Vertex> corners;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.push_back(map[v.idx()]);
+    for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+      if (out.add_face(corners[0], corners[i], corners[i + 1]) == Face())
+        throw TopologyError("cannot triangulate face " + std::to_string(f.idx()) + " for the slicer");
+  }
+  return out;
+}
+
+}  // namespace
+
+PrintEstimate estimate_print(const Mesh& mesh, const PrintEstimateOptions& options) {
+  if (!(options.filament_diameter > 0) || !std::isfinite(options.filament_diameter))
+    throw InvalidInputError("--filament-diameter must be a positive number of mm");
+  if (!(options.density > 0) || !std::isfinite(options.density))
+    throw InvalidInputError("--density must be a positive number of g/cm^3");
+  PrintEstimate estimate;
+  estimate.closed = CGAL::is_closed(mesh);
+  // Volume from the divergence theorem over a fan triangulation: sum of signed tetrahedra.
+  for (Face f : mesh.faces()) {
+    const Halfedge h0 = mesh.halfedge(f);
+    const Point& a = mesh.point(mesh.source(h0));
+    for (Halfedge h = mesh.next(h0); mesh.target(h) != mesh.source(h0); h = mesh.next(h)) {
+      const Point &b = mesh.point(mesh.source(h)), &c = mesh.point(mesh.target(h));
+      const Vector ab = b - a, ac = c - a;
+      estimate.volume_mm3 += CGAL::scalar_product(a - CGAL::ORIGIN, CGAL::cross_product(b - CGAL::ORIGIN, c - CGAL::ORIGIN)) / 6;
+      estimate.area_mm2 += std::sqrt(CGAL::cross_product(ab, ac).squared_length()) / 2;
+    }
+  }
+  const double radius = options.filament_diameter / 2;
+  estimate.filament_mm = estimate.volume_mm3 / (std::numbers::pi * radius * radius);
+  estimate.mass_g = estimate.volume_mm3 / 1000 * options.density;
+  if (!options.use_slicer) {
+    estimate.slicer_note = "slicer not asked for: geometric estimate only";
+    return estimate;
+  }
+  if (!prusa_slicer_available()) {
+    estimate.slicer_note = "prusa-slicer is not installed: geometric estimate only";
+    return estimate;
+  }
+  std::random_device seed;
+  const auto stl = std::filesystem::temp_directory_path() /
+                   ("auxmesh-estimate-" + std::to_string(seed()) + std::to_string(seed()) + ".stl");
+  write_mesh(fan_triangulated(mesh), stl);
+  estimate.slicer = slice_with_prusa_slicer(stl, options, estimate.slicer_note);
+  std::error_code ec;
+  std::filesystem::remove(stl, ec);
+  return estimate;
+}
+
+}  // namespace auxmesh
