@@ -1,4 +1,5 @@
 #include "io/write_mesh.h"
+#include "io/write_3mf.h"
 
 #include "core/errors.h"
 #include "io/read_mesh_format.h"
@@ -105,7 +106,8 @@ std::filesystem::path create_temporary_beside(const std::filesystem::path& file)
 
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write) {
+void write_file_atomically(const std::filesystem::path& file,
+                           const std::function<void(const std::filesystem::path&)>& write_to) {
   const std::string target = file.string();
   const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   std::error_code ec;
@@ -115,13 +117,7 @@ void write_file_atomically(const std::filesystem::path& file, const std::functio
 
   const std::filesystem::path temporary = create_temporary_beside(file);
   try {
-    {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      if (!out) throw IOError(target + ": cannot write " + temporary.string());
-      write(out);
-      out.close();
-      if (out.fail()) throw IOError(target + ": writing failed (is the disk full?)");
-    }
+    write_to(temporary);
     std::filesystem::rename(temporary, file, ec);
     if (ec) throw IOError(target + ": cannot replace the file: " + ec.message());
   } catch (...) {
@@ -130,11 +126,25 @@ void write_file_atomically(const std::filesystem::path& file, const std::functio
   }
 }
 
+void write_file_atomically(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write) {
+  const std::string target = file.string();
+  write_file_atomically(file, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw IOError(target + ": cannot write " + temporary.string());
+    write(out);
+    out.close();
+    if (out.fail()) throw IOError(target + ": writing failed (is the disk full?)");
+  });
+}
+
 void write_mesh(const Mesh& mesh, const std::filesystem::path& file, const WriteOptions& options) {
   using namespace io_internal;
   const std::string target = file.string();
   const MeshFormat format = mesh_format_of(file);
-  if (format == MeshFormat::three_mf) throw InvalidInputError(target + ": 3MF is written by `auxmesh lattice`");
+  if (format == MeshFormat::three_mf) {
+    write_3mf(mesh, file);
+    return;
+  }
   if (format == MeshFormat::unknown)
     throw InvalidInputError(target + ": cannot write '" + lowercase_extension(file) +
                             "' files (auxmesh writes .obj, .off, .ply and .stl files)");

@@ -1,4 +1,4 @@
-// Writers: OBJ, OFF, PLY (faces coloured by prop::face_kind when present: bow ties red,
+// Writers: OBJ, OFF, PLY, 3MF (triangle meshes, one object per connected part) (faces coloured by prop::face_kind when present: bow ties red,
 // internal bow ties green, gaps grey), STL (binary by default, ASCII on request; triangle
 // meshes only). Every file is written atomically: to a temporary file in the same folder, then
 // renamed over the target, so an existing file is only replaced by a complete one.
@@ -24,5 +24,8 @@ void write_mesh(const Mesh& mesh, const std::filesystem::path& file, const Write
 // stream is flushed and closed without error. Removes the temporary file on any failure.
 void write_file_atomically(const std::filesystem::path& file,
                            const std::function<void(std::ostream&)>& write);
+// The same for writers that need a file name: write_to(temporary) fills the temporary file.
+void write_file_atomically(const std::filesystem::path& file,
+                           const std::function<void(const std::filesystem::path&)>& write_to);
 
 }  // namespace auxmesh

@@ -145,7 +145,7 @@ TEST(WriteMesh, refuses_non_triangles_in_stl_and_unknown_formats_without_writing
   ScratchFolder folder;
   const Mesh quads = build_checked_mesh(grid_soup(2, 1), "grid");
   expect_refused([&] { write_mesh(quads, folder.file("q.stl")); }, {"q.stl: STL holds triangles only, but face 0 has 4 corners"});
-  expect_refused([&] { write_mesh(quads, folder.file("q.3mf")); }, {"q.3mf: 3MF is written by `auxmesh lattice`"});
+  expect_refused([&] { write_mesh(quads, folder.file("q.3mf")); }, {"q.3mf: 3MF holds triangles only, but face 0 has 4 corners"});
   expect_refused([&] { write_mesh(quads, folder.file("q.xyz")); }, {"q.xyz: cannot write '.xyz' files"});
   EXPECT_TRUE(folder_listing(folder.path()).empty());
 }
