@@ -114,6 +114,19 @@ TEST(CliSheet, curved_svg_outline_to_an_stl_that_admesh_and_prusaslicer_accept) 
   }
 }
 
+TEST(CliSheet, writes_3mf_that_prusaslicer_reads_as_one_manifold_part) {
+  ScratchFolder folder;
+  SheetRun run = run_sheet(folder, "sheet.3mf", "--width 41 --height 31");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  ASSERT_GT(std::filesystem::file_size(run.output), 0u);
+  if (!std::filesystem::exists("/usr/bin/prusa-slicer")) GTEST_SKIP() << "PrusaSlicer is not installed";
+  auto info = run_command("prusa-slicer --info '" + run.output.string() + "'");
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_NE(info.output.find("manifold = yes"), std::string::npos) << info.output;
+  EXPECT_EQ(number_after(info.output, "number_of_parts"), 1) << info.output;
+  EXPECT_NEAR(number_after(info.output, "volume"), run.report["volume_mm3"].get<double>(), 1e-3);
+}
+
 TEST(CliSheet, estimate_works_on_the_sheet) {
   if (run_command(std::string(AUXMESH_BINARY) + " --help").output.find("estimate") == std::string::npos)
     GTEST_SKIP() << "this build has no `auxmesh estimate`";

@@ -1,4 +1,4 @@
-// `auxmesh sheet -o OUT.{stl,obj,off,ply,svg} (--width MM --height MM | --outline FILE.svg) ...`:
+// `auxmesh sheet -o OUT.{stl,3mf,obj,off,ply,svg} (--width MM --height MM | --outline FILE.svg) ...`:
 // a flat, optionally graded bow tie sheet clipped to an outline and closed by a border strut,
 // written as an extruded solid (printed flat) or as SVG paths (cut), with a JSON report.
 #include "core/errors.h"
@@ -6,6 +6,7 @@
 #include "core/solid_check.h"
 #include "io/read_mesh_format.h"
 #include "io/read_svg_outline.h"
+#include "io/write_3mf.h"
 #include "io/write_mesh.h"
 #include "io/write_svg.h"
 #include "tools/cli_common.h"
@@ -32,8 +33,6 @@ struct SheetArguments {
   std::optional<double> border_mm;
   SheetOptions sheet;
 };
-
-bool writes_svg(const std::string& output) { return lowercase_extension(output) == ".svg"; }
 
 PolygonWithHoles read_outline(const SheetArguments& arguments) {
   bool rectangle = arguments.width_mm || arguments.height_mm;
@@ -96,8 +95,7 @@ nlohmann::json report_of(const SheetResult& sheet, const SolidCheck& check, cons
 
 void run_sheet(SheetArguments& arguments) {
   auto start = std::chrono::steady_clock::now();
-  // 3MF: not yet (io/write_3mf is the lattice command's); the lead adds it to this list.
-  check_output_path(arguments.outline, arguments.output, {".stl", ".obj", ".off", ".ply", ".svg"});
+  check_output_path(arguments.outline, arguments.output, {".stl", ".3mf", ".obj", ".off", ".ply", ".svg"});
   if (!arguments.report.empty()) check_output_folder(arguments.report);
   arguments.sheet.grade = grading_from_string(arguments.grade);
   arguments.sheet.border_mm = arguments.border_mm;
@@ -108,7 +106,9 @@ void run_sheet(SheetArguments& arguments) {
   if (!arguments.report.empty()) write_report(arguments.report, report_of(sheet, check, arguments, seconds));
   if (!check.printable())
     throw TopologyError(arguments.output + ": not written: the extruded sheet failed the solid check (see the report)");
-  if (writes_svg(arguments.output)) write_svg(sheet.region, arguments.output);
+  std::string extension = lowercase_extension(arguments.output);
+  if (extension == ".svg") write_svg(sheet.region, arguments.output);
+  else if (extension == ".3mf") write_3mf(sheet.solid, arguments.output);
   else auxmesh::write_mesh(sheet.solid, std::filesystem::path(arguments.output));
   std::cout << arguments.output << ": " << sheet.bow_ties << " bow ties, " << sheet.internal_bow_ties
             << " internal bow ties, porosity " << sheet.porosity << ", " << sheet.solid.number_of_faces()
@@ -120,7 +120,7 @@ void add_sheet(CLI::App& app) {
   SheetOptions& sheet = arguments->sheet;
   CLI::App* command = app.add_subcommand(
       "sheet", "Make a flat auxetic sheet: a (graded) bow tie pattern in an outline, as a solid or SVG paths");
-  command->add_option("-o,--output", arguments->output, "output file: .stl, .obj, .off, .ply (solid) or .svg (paths)")
+  command->add_option("-o,--output", arguments->output, "output file: .stl, .3mf, .obj, .off, .ply (solid) or .svg (paths)")
       ->required();
   command->add_option("--report", arguments->report, "write a JSON report here");
   command->add_option("--width", arguments->width_mm, "rectangle outline: width in mm");
