@@ -489,7 +489,7 @@ class SvgOutlineReader {
 
 PolygonWithHoles parse_svg_outline(const std::string& text, const std::string& source,
                                    const SvgOutlineOptions& options) {
-  if (!(options.chord_tolerance_mm > 0)) throw InvalidInputError("chord tolerance must be positive");
+  if (!(options.chord_tolerance_mm > 0)) throw InvalidInputError("--chord-tolerance must be a positive length in mm");
   return SvgOutlineReader(source, options).read(text);
 }
 
