@@ -128,6 +128,7 @@ class AsciiStlReader {
 };
 
 bool starts_with_solid(std::string_view bytes) {
+  if (bytes.substr(0, 3) == "\xEF\xBB\xBF") bytes.remove_prefix(3);  // a UTF-8 byte order mark
   const std::size_t first = bytes.find_first_not_of(" \t\r\n");
   return first != std::string_view::npos && same_word(bytes.substr(first, 5), "solid");
 }
