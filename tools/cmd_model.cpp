@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -44,19 +45,30 @@ void scale_longest_side_to(Mesh& mesh, double size) {
   for (Vertex v : mesh.vertices()) mesh.point(v) = CGAL::ORIGIN + factor * (mesh.point(v) - CGAL::ORIGIN);
 }
 
+// Beyond these a model takes gigabytes to build and write (2000 x 2000 quads are 4 million), or
+// its coordinates leave the range that reading accepts (+-1e15): refused before any work.
+constexpr int most_quads_along_a_side = 2000;
+constexpr double smallest_size = 1e-3, largest_size = 1e6;  // millimetres
+
 int checked_count(const std::optional<int>& value, const char* flag) {
   if (!value) return 0;  // make_model's default
   if (*value < 1)
     throw InvalidInputError(std::string(flag) + " must be at least 1 (got " + std::to_string(*value) + ")");
+  if (*value > most_quads_along_a_side)
+    throw InvalidInputError(std::string(flag) + " must be at most " + std::to_string(most_quads_along_a_side) +
+                            " (got " + std::to_string(*value) + ")");
   return *value;
 }
 
 void run_model(const ModelOptions& options) {
   const int width = checked_count(options.width, "--width");
   const int height = checked_count(options.height, "--height");
-  if (options.size && !(*options.size > 0 && std::isfinite(*options.size)))
-    throw InvalidInputError("--size must be a positive number of millimetres (got " + std::to_string(*options.size) +
-                            ")");
+  if (options.size && !(*options.size >= smallest_size && *options.size <= largest_size)) {
+    char size[32];
+    std::snprintf(size, sizeof size, "%g", *options.size);
+    throw InvalidInputError("--size must be a positive number of millimetres, from 0.001 to 1000000 (got " +
+                            std::string(size) + ")");
+  }
   Mesh mesh = make_model(options.name, width, height);
   if ((options.width || options.height) && (options.name == "goblet" || options.name == "vase"))
     std::cerr << "auxmesh: note: " << options.name << " has a fixed resolution; --width and --height are ignored\n";
