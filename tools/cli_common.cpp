@@ -16,12 +16,19 @@ Mesh load_mesh(const std::filesystem::path& file, const MeshCheckOptions& option
 }
 
 void add_extract_options(CLI::App& command, ExtractOptions& options) {
+  // CLI11 reads "-1" into an unsigned index as the largest one: refuse it as what it is.
+  const CLI::Validator face_index(
+      [](std::string& value) { return value.rfind('-', 0) == 0 ? "a face index cannot be negative" : std::string(); },
+      "FACE");
   PairingOptions& p = options.pairing;
   command.add_option("--restarts", p.restarts, "searches from random start quads; the best is kept")
       ->capture_default_str()->check(CLI::Range(1, 1000000));
   command.add_option("--seed", p.seed, "seed of the random starts (same seed, same output)")->capture_default_str();
-  auto* start = command.add_option("--start-face", p.start_face, "face index the first search starts from");
-  command.add_option("--pair-face", p.pair_face, "edge neighbour of --start-face to pair it with")->needs(start);
+  auto* start = command.add_option("--start-face", p.start_face, "face index the first search starts from")
+                    ->check(face_index);
+  command.add_option("--pair-face", p.pair_face, "edge neighbour of --start-face to pair it with")
+      ->needs(start)
+      ->check(face_index);
   command.add_option("--shared-attraction", options.merge.shared_attraction,
                      "fraction of the shared edge its ends move towards each other, in (0, 1/2)")
       ->capture_default_str();
@@ -42,6 +49,10 @@ void check_output_path(const std::filesystem::path& input, const std::filesystem
   std::error_code ec;
   if (std::filesystem::equivalent(input, output, ec))
     throw InvalidInputError(output.string() + ": the output would overwrite the input");
+  // Checked here too (write_file_atomically does) so that a missing folder costs no work.
+  const std::filesystem::path folder = output.has_parent_path() ? output.parent_path() : ".";
+  if (!std::filesystem::is_directory(folder, ec))
+    throw IOError(output.string() + ": folder " + folder.string() + " does not exist");
 }
 
 nlohmann::json extraction_report(const ExtractResult& r) {

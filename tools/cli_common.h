@@ -20,8 +20,8 @@ Mesh load_mesh(const std::filesystem::path& file, const MeshCheckOptions& option
 // Adds --restarts, --seed, --start-face, --pair-face, --shared-attraction, --opposite-attraction.
 void add_extract_options(CLI::App& command, ExtractOptions& options);
 
-// Refuses an output path that is the input, or whose extension is not one of `allowed`
-// (lower case, with the dot), before any work is done.
+// Refuses an output path that is the input, whose extension is not one of `allowed` (lower
+// case, with the dot), or whose folder does not exist, before any work is done.
 void check_output_path(const std::filesystem::path& input, const std::filesystem::path& output,
                        std::initializer_list<const char*> allowed);
 

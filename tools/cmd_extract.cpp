@@ -16,6 +16,8 @@ struct ExtractCommand {
 
   void run() const {
     check_output_path(input, output, {".obj", ".ply", ".off"});
+    // Before any work: a report that cannot be written would fail the command after the mesh was.
+    if (!report.empty()) check_output_path(input, report, {".json"});
     const Mesh quads = load_mesh(input, check);
     const ExtractResult result = extract_bow_ties(quads, extract);
     print_extraction_table(std::cerr, input.string(), result);
