@@ -1,0 +1,157 @@
+// Bad input never crashes, hangs or writes anything: every case of the corpus, run through
+// `auxmesh extract`, ends with exit code 1 and one line that starts with the file name and
+// names the problem, in memory bounded by the file's size; files with harmless quirks read
+// like their plain versions; the fuzzers' corpus files are read or refused cleanly.
+#include "bad_input_corpus.h"
+
+#include "core/mesh_check.h"
+#include "io/read_formats.h"
+#include "mesh_test_helpers.h"
+
+#include <fstream>
+#include <map>
+
+namespace auxmesh {
+namespace {
+
+using mesh_testing::file_bytes;
+using mesh_testing::ScratchFolder;
+using robustness::BadInput;
+using robustness::folder_listing;
+using robustness::MeasuredRun;
+using robustness::QuirkyInput;
+
+constexpr long mib = 1024;  // in KiB, the unit of ru_maxrss
+
+const auto quoted = robustness::shell_quoted;
+
+// `auxmesh extract`, stopped after a minute and (without ASan) kept to an address space of
+// 1 GiB plus 4 bytes per input byte, so that a huge allocation fails instead of swapping.
+MeasuredRun run_extract(const std::filesystem::path& input, const std::filesystem::path& output,
+                        const std::string& flags = "") {
+  std::string limit;
+  if (!robustness::built_with_address_sanitizer()) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(input, ec);
+    limit = "prlimit --as=" + std::to_string((1ull << 30) + 4 * (ec ? 0 : size)) + " -- ";
+  }
+  return robustness::run_measured("timeout 60 " + limit + AUXMESH_BINARY + " extract " + quoted(input) + " -o " +
+                                  quoted(output) + flags);
+}
+
+// Peak memory of extracting a tiny valid file: what the process needs whatever it reads.
+long baseline_memory_kib() {
+  static const long baseline = [] {
+    // Not a ScratchFolder: that is named after the running test, which has one already.
+    const auto folder = std::filesystem::temp_directory_path() / ("auxmesh-baseline-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "square.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+    const MeasuredRun run = run_extract(folder / "square.obj", folder / "out.obj");
+    std::filesystem::remove_all(folder);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return run.peak_memory_kib;
+  }();
+  return baseline;
+}
+
+// Memory bounded by the input: the baseline, 4 bytes per input byte and 32 MiB to spare.
+void expect_memory_bounded(const MeasuredRun& run, std::uintmax_t input_bytes) {
+  const long bound = baseline_memory_kib() + static_cast<long>(4 * input_bytes / 1024) + 32 * mib;
+  EXPECT_LE(run.peak_memory_kib, bound) << "peak " << run.peak_memory_kib << " KiB, baseline " << baseline_memory_kib()
+                                        << " KiB, input " << input_bytes << " bytes";
+}
+
+void expect_one_line_refusal(const MeasuredRun& run, const std::filesystem::path& input) {
+  EXPECT_EQ(run.signal, 0) << "killed by signal " << run.signal << ": " << run.output;
+  EXPECT_NE(run.exit_code, 124) << "timed out";
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_EQ(run.output.rfind("auxmesh: " + input.string() + ": ", 0), 0u) << run.output;
+  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  EXPECT_EQ(run.output.back(), '\n');
+  EXPECT_LT(run.output.size(), 400u) << "a message, not a dump: " << run.output.substr(0, 400);
+}
+
+// One test over all cases (each a SCOPED_TRACE): a process per case under ctest would cost
+// more than the cases themselves.
+TEST(BadInputCorpus, every_case_is_refused_with_one_line_naming_the_problem_and_nothing_written) {
+  const std::vector<BadInput> corpus = robustness::bad_inputs();
+  std::size_t written = 0;
+  for (const BadInput& bad : corpus) {
+    SCOPED_TRACE(bad.name);
+    ScratchFolder folder;
+    const auto input = bad.existing ? *bad.existing : folder.write(bad.name, bad.contents);
+    const MeasuredRun run = run_extract(input, folder.file("out.obj"));
+    expect_one_line_refusal(run, input);
+    for (const std::string& fragment : bad.message)
+      EXPECT_NE(run.output.find(fragment), std::string::npos) << "'" << fragment << "' is missing in: " << run.output;
+    const std::vector<std::string> inputs_only = bad.existing ? std::vector<std::string>{} : std::vector{bad.name};
+    EXPECT_EQ(folder_listing(folder.path()), inputs_only) << "something was written";
+    expect_memory_bounded(run, std::filesystem::file_size(input));
+    written += bad.existing ? 0 : 1;
+    std::cout << "[corpus] " << bad.name << " -> exit " << run.exit_code << ", peak " << run.peak_memory_kib
+              << " KiB: " << run.output;
+  }
+  EXPECT_GE(written, 30u) << "the issue asks for at least 30 cases written by the tests";
+}
+
+TEST(QuirkyInputs, read_like_the_plain_files) {
+  for (const QuirkyInput& quirky : robustness::quirky_inputs()) {
+    SCOPED_TRACE(quirky.name);
+    ScratchFolder folder;
+    const auto input = folder.write(quirky.name, quirky.contents);
+    const auto plain = folder.write("plain" + std::filesystem::path(quirky.name).extension().string(), quirky.plain);
+    const auto out = folder.file("out.obj"), plain_out = folder.file("plain_out.obj");
+    const MeasuredRun run = run_extract(input, out, quirky.flags);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    ASSERT_EQ(run_extract(plain, plain_out, quirky.flags).exit_code, 0);
+    EXPECT_TRUE(file_bytes(out) == file_bytes(plain_out));
+    expect_memory_bounded(run, quirky.contents.size());
+  }
+}
+
+// 100 MB without a line end: refused at its first token, in memory of the order of the file
+// (the readers hold the file's bytes, nothing more).
+TEST(HugeInput, one_hundred_megabyte_line_of_garbage_is_refused_in_bounded_memory) {
+  ScratchFolder folder;
+  const auto input = folder.file("huge_line.obj");
+  constexpr std::size_t megabytes = 100;
+  {
+    std::ofstream out(input, std::ios::binary);
+    const std::string chunk = robustness::garbage_line(1 << 20);
+    for (std::size_t i = 0; i < megabytes; ++i) out << chunk;
+  }
+  const MeasuredRun run = run_extract(input, folder.file("out.obj"));
+  expect_one_line_refusal(run, input);
+  EXPECT_NE(run.output.find("line 1: unknown statement '!?!?"), std::string::npos) << run.output;
+  const long bound = baseline_memory_kib() + static_cast<long>(megabytes) * mib * 3 / 2 + 32 * mib;
+  EXPECT_LE(run.peak_memory_kib, bound) << "peak " << run.peak_memory_kib << " KiB";
+  std::cout << "[huge] peak " << run.peak_memory_kib << " KiB for " << megabytes << " MB\n";
+  EXPECT_EQ(folder_listing(folder.path()), std::vector<std::string>{"huge_line.obj"});
+}
+
+// Seeds and former crashes of the reader fuzzers: read, then checked, refusing only with
+// InvalidInputError (a TopologyError from the check would be a bug, so it fails too).
+TEST(FuzzCorpus, every_file_is_read_or_refused_cleanly) {
+  using Reader = PolygonSoup (*)(const std::string&, std::string_view);
+  const std::map<std::string, Reader> readers{{"obj", io_internal::read_obj},
+                                              {"off", io_internal::read_off},
+                                              {"ply", io_internal::read_ply},
+                                              {"stl", io_internal::read_stl}};
+  const auto corpus = robustness::fuzz_reader_corpus();
+  if (corpus.empty()) GTEST_SKIP() << "no fuzz corpus in tests/fuzz/corpus";
+  std::size_t read = 0;
+  for (const auto& [format, file] : corpus) {
+    try {
+      const PolygonSoup soup = readers.at(format)(file.string(), file_bytes(file));
+      build_checked_mesh(soup, file.string(), {.allow_non_quads = true});
+      ++read;
+    } catch (const InvalidInputError&) {
+    } catch (const std::exception& error) {
+      ADD_FAILURE() << file << ": " << error.what();
+    }
+  }
+  EXPECT_GT(read, 0u) << "the seeds include valid meshes";
+}
+
+}  // namespace
+}  // namespace auxmesh
