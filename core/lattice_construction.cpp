@@ -1,0 +1,364 @@
+// The direct construction of the lattice solid. Topologically it is the boundary of a
+// thickened "surface minus one hole per face", so it is closed and 2-manifold by
+// construction; the geometry is checked exactly afterwards (core/lattice.cpp).
+#include "core/lattice_construction.h"
+
+#include "core/errors.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace auxmesh::lattice_detail {
+namespace {
+
+using Point2 = Kernel::Point_2;
+using Segment2 = Kernel::Segment_2;
+
+// A spike corner would push its inset point arbitrarily far: cap the distance at this many insets.
+constexpr double max_inset_stretch = 4.0;
+// An offset along a vertex normal is stretched at most this much to keep thickness at folds.
+constexpr double max_mitre = 2.0;
+
+Vector unit(const Vector& v) {
+  const double length = std::sqrt(v.squared_length());
+  return length > 0 ? v / length : v;
+}
+
+// An orthonormal frame of the plane with normal n, for 2D work in a face or tangent plane.
+struct PlaneFrame {
+  Point origin;
+  Vector u, w;
+  PlaneFrame(const Point& o, const Vector& n) : origin(o) {
+    const Vector axis = std::abs(n.x()) < 0.6 ? Vector(1, 0, 0) : Vector(0, 1, 0);
+    u = unit(CGAL::cross_product(n, axis));
+    w = CGAL::cross_product(n, u);
+  }
+  Point2 project(const Point& p) const { return {(p - origin) * u, (p - origin) * w}; }
+};
+
+// The point at distance `inset` from both edges of the corner (prev, cur, next), on the left
+// of prev -> cur -> next seen from n, as a displacement of cur in the plane normal to n.
+// Reflex corners work the same way (angle > pi); spikes are capped at max_inset_stretch.
+Vector inset_offset(const Point& prev, const Point& cur, const Point& next, const Vector& n, double inset) {
+  const PlaneFrame plane(cur, n);
+  const Point2 a2 = plane.project(prev), c2 = plane.project(next);
+  const double a_len = std::hypot(a2.x(), a2.y()), c_len = std::hypot(c2.x(), c2.y());
+  if (a_len == 0 || c_len == 0) return {0, 0, 0};
+  const double ax = a2.x() / a_len, ay = a2.y() / a_len, cx = c2.x() / c_len, cy = c2.y() / c_len;
+  // Interior angle: counter-clockwise from the next edge to the previous one, in (0, 2 pi].
+  double angle = std::atan2(cx * ay - cy * ax, cx * ax + cy * ay);
+  if (angle <= 0) angle += 2 * std::numbers::pi;
+  const double half = angle / 2;
+  const double distance = inset / std::max(std::sin(half), 1.0 / max_inset_stretch);
+  const double bx = cx * std::cos(half) - cy * std::sin(half);
+  const double by = cx * std::sin(half) + cy * std::cos(half);
+  return plane.u * (bx * distance) + plane.w * (by * distance);
+}
+
+Point corner_point(const Mesh& mesh, Halfedge h) { return mesh.point(mesh.source(h)); }
+
+// Inset displacement of corner i of ring r: in the face plane for faces, in the vertex's tangent
+// plane for border loops (they are not planar).
+Vector ring_corner_offset(const Mesh& mesh, const Frame& frame, std::size_t r, std::size_t i, double inset) {
+  const Ring& ring = frame.rings[r];
+  const std::size_t k = ring.halfedges.size();
+  const Halfedge h = ring.halfedges[i];
+  const Vector& n = ring.is_border ? frame.vertex_normal[mesh.source(h)] : frame.face_normal[r];
+  return inset_offset(corner_point(mesh, ring.halfedges[(i + k - 1) % k]), corner_point(mesh, h),
+                      mesh.point(mesh.target(h)), n, inset);
+}
+
+// The 2D picture of a face ring: outer corners P, inset corners Q and the band's split.
+struct FaceInset2D {
+  std::vector<Point2> outer, inner;
+  std::vector<bool> diagonal_from_outer;
+  bool triangles_positive = true;
+};
+
+bool left_turn(const Point2& a, const Point2& b, const Point2& c) {
+  return CGAL::orientation(a, b, c) == CGAL::LEFT_TURN;
+}
+
+FaceInset2D face_inset_2d(const Mesh& mesh, const Frame& frame, std::size_t r, double inset) {
+  const Ring& ring = frame.rings[r];
+  const std::size_t k = ring.halfedges.size();
+  const PlaneFrame plane(corner_point(mesh, ring.halfedges[0]), frame.face_normal[r]);
+  FaceInset2D face;
+  for (std::size_t i = 0; i < k; ++i) {
+    const Point p = corner_point(mesh, ring.halfedges[i]);
+    face.outer.push_back(plane.project(p));
+    face.inner.push_back(plane.project(p + ring_corner_offset(mesh, frame, r, i, inset)));
+  }
+  // Band quad (P_i, P_i+1, Q_i+1, Q_i): take the diagonal whose two triangles turn left,
+  // the shorter one when both do.
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t j = (i + 1) % k;
+    const Point2 &p0 = face.outer[i], &p1 = face.outer[j], &q1 = face.inner[j], &q0 = face.inner[i];
+    const bool from_outer_ok = left_turn(p0, p1, q1) && left_turn(p0, q1, q0);
+    const bool from_inner_ok = left_turn(p0, p1, q0) && left_turn(p1, q1, q0);
+    face.triangles_positive = face.triangles_positive && (from_outer_ok || from_inner_ok);
+    const bool outer_shorter = CGAL::squared_distance(p0, q1) <= CGAL::squared_distance(p1, q0);
+    face.diagonal_from_outer.push_back(from_outer_ok && (outer_shorter || !from_inner_ok));
+  }
+  return face;
+}
+
+// Two edges of the band's triangulation meet only in a shared endpoint and do not overlap.
+bool edges_conflict(const std::vector<Point2>& points, std::array<std::size_t, 2> s, std::array<std::size_t, 2> t) {
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      if (s[i] == t[j]) {
+        const Point2 &shared = points[s[i]], &a = points[s[1 - i]], &b = points[t[1 - j]];
+        return CGAL::orientation(shared, a, b) == CGAL::COLLINEAR && (a - shared) * (b - shared) > 0;
+      }
+  return CGAL::do_intersect(Segment2(points[s[0]], points[s[1]]), Segment2(points[t[0]], points[t[1]]));
+}
+
+// The band triangles tile the annulus between the face and its hole iff they all turn left and
+// no two of their edges cross (2D, exact predicates). O(k^2) for a face of k corners.
+bool band_is_embedded(const FaceInset2D& face) {
+  if (!face.triangles_positive) return false;
+  const std::size_t k = face.outer.size();
+  std::vector<Point2> points = face.outer;
+  points.insert(points.end(), face.inner.begin(), face.inner.end());
+  std::vector<std::array<std::size_t, 2>> edges;
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t j = (i + 1) % k;
+    edges.push_back({i, j});
+    edges.push_back({k + i, k + j});
+    edges.push_back({i, k + i});
+    edges.push_back(face.diagonal_from_outer[i] ? std::array<std::size_t, 2>{i, k + j}
+                                                : std::array<std::size_t, 2>{j, k + i});
+  }
+  for (std::size_t a = 0; a < edges.size(); ++a)
+    for (std::size_t b = a + 1; b < edges.size(); ++b)
+      if (edges_conflict(points, edges[a], edges[b])) return false;
+  return true;
+}
+
+// Ear clipping of a simple counter-clockwise polygon. Returns false when no ear is found
+// (the projected face is not simple); triangles are then incomplete.
+bool triangulate_polygon(const std::vector<Point2>& polygon, std::vector<std::array<std::size_t, 3>>& triangles) {
+  std::vector<std::size_t> left(polygon.size());
+  for (std::size_t i = 0; i < left.size(); ++i) left[i] = i;
+  while (left.size() > 3) {
+    const std::size_t n = left.size();
+    bool clipped = false;
+    for (std::size_t i = 0; i < n && !clipped; ++i) {
+      const std::size_t a = left[(i + n - 1) % n], b = left[i], c = left[(i + 1) % n];
+      if (!left_turn(polygon[a], polygon[b], polygon[c])) continue;
+      bool empty = true;
+      for (std::size_t other : left) {
+        if (other == a || other == b || other == c) continue;
+        if (CGAL::orientation(polygon[a], polygon[b], polygon[other]) != CGAL::RIGHT_TURN &&
+            CGAL::orientation(polygon[b], polygon[c], polygon[other]) != CGAL::RIGHT_TURN &&
+            CGAL::orientation(polygon[c], polygon[a], polygon[other]) != CGAL::RIGHT_TURN) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      triangles.push_back({a, b, c});
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) return false;
+  }
+  if (!left_turn(polygon[left[0]], polygon[left[1]], polygon[left[2]])) return false;
+  triangles.push_back({left[0], left[1], left[2]});
+  return true;
+}
+
+// Adds the solid's triangles and remembers who made each one, for the repair loop.
+class SolidBuilder {
+ public:
+  explicit SolidBuilder(Construction& out) : out_(out) {}
+  Vertex add_point(const Point& p) { return out_.solid.add_vertex(p); }
+  void triangle(Vertex a, Vertex b, Vertex c, TriangleOwner owner) {
+    if (out_.solid.add_face(a, b, c) == Mesh::null_face())
+      throw TopologyError("lattice: internal error: the construction is not 2-manifold at ring " +
+                          std::to_string(owner.ring));
+    out_.owner.push_back(owner);
+  }
+  // Quad a b c d (counter-clockwise), split along a-c or b-d.
+  void quad(std::array<Vertex, 4> q, bool split_ac, TriangleOwner owner) {
+    if (split_ac) {
+      triangle(q[0], q[1], q[2], owner);
+      triangle(q[0], q[2], q[3], owner);
+    } else {
+      triangle(q[0], q[1], q[3], owner);
+      triangle(q[1], q[2], q[3], owner);
+    }
+  }
+  // The shorter diagonal: better shaped triangles on walls, where either split is valid.
+  void quad_shorter_split(std::array<Vertex, 4> q, TriangleOwner owner) {
+    const Mesh& m = out_.solid;
+    quad(q, CGAL::squared_distance(m.point(q[0]), m.point(q[2])) <= CGAL::squared_distance(m.point(q[1]), m.point(q[3])),
+         owner);
+  }
+
+ private:
+  Construction& out_;
+};
+
+struct TopBottom {
+  Vertex top, bottom;
+};
+
+}  // namespace
+
+Frame make_frame(const Mesh& mesh) {
+  Frame frame;
+  frame.faces = mesh.number_of_faces();
+  frame.face_normal.resize(frame.faces);
+  for (Face f : mesh.faces()) {
+    Ring ring;
+    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) ring.halfedges.push_back(h);
+    // Newell's normal: well defined for non-planar and non-convex polygons.
+    const Point& o = corner_point(mesh, ring.halfedges[0]);
+    Vector area(0, 0, 0);
+    for (Halfedge h : ring.halfedges)
+      area = area + CGAL::cross_product(mesh.point(mesh.source(h)) - o, mesh.point(mesh.target(h)) - o);
+    frame.face_normal[f] = unit(area);
+    frame.rings.push_back(std::move(ring));
+  }
+  std::vector<bool> seen(mesh.number_of_halfedges(), false);
+  for (Halfedge start : mesh.halfedges()) {
+    if (!mesh.is_border(start) || seen[start]) continue;
+    Ring ring;
+    ring.is_border = true;
+    for (Halfedge h : CGAL::halfedges_around_face(start, mesh)) {
+      seen[h] = true;
+      ring.halfedges.push_back(h);
+    }
+    frame.rings.push_back(std::move(ring));
+  }
+
+  // Vertex normals weighted by corner angle; the mitre factor stretches the offset so that it
+  // stays strut_thickness/2 away from each face plane on average (Blender's "even thickness").
+  const std::size_t n = mesh.number_of_vertices();
+  std::vector<double> angle_sum(n, 0.0);
+  std::vector<std::vector<std::pair<double, Face>>> corners(n);
+  frame.vertex_normal.assign(n, Vector(0, 0, 0));
+  for (Face f : mesh.faces())
+    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      const Vertex v = mesh.target(h);
+      const Vector a = mesh.point(mesh.source(h)) - mesh.point(v);
+      const Vector c = mesh.point(mesh.target(mesh.next(h))) - mesh.point(v);
+      const double angle = std::atan2(std::sqrt(CGAL::cross_product(a, c).squared_length()), a * c);
+      frame.vertex_normal[v] = frame.vertex_normal[v] + frame.face_normal[f] * angle;
+      corners[v].emplace_back(angle, f);
+      angle_sum[v] += angle;
+    }
+  frame.mitre.assign(n, 1.0);
+  for (Vertex v : mesh.vertices()) {
+    if (corners[v].empty()) continue;
+    Vector normal = unit(frame.vertex_normal[v]);
+    if (normal.squared_length() == 0) normal = frame.face_normal[corners[v].front().second];
+    frame.vertex_normal[v] = normal;
+    double cosine = 0;
+    for (const auto& [angle, f] : corners[v]) cosine += angle * (normal * frame.face_normal[f]);
+    cosine = angle_sum[v] > 0 ? cosine / angle_sum[v] : 1.0;
+    frame.mitre[v] = cosine > 1.0 / max_mitre ? std::max(1.0, 1.0 / cosine) : max_mitre;
+  }
+  return frame;
+}
+
+InsetCheck check_face_inset(const Mesh& mesh, const Frame& frame, std::size_t r, double inset) {
+  FaceInset2D face = face_inset_2d(mesh, frame, r, inset);
+  return {band_is_embedded(face), std::move(face.diagonal_from_outer)};
+}
+
+Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& parameters, double strut_width,
+                       double strut_thickness) {
+  Construction out;
+  SolidBuilder builder(out);
+  const std::size_t n = mesh.number_of_vertices();
+  out.solid.reserve(static_cast<Mesh::size_type>(10 * n), static_cast<Mesh::size_type>(30 * n),
+                    static_cast<Mesh::size_type>(20 * n));
+
+  std::vector<Vector> offset(n);
+  std::vector<TopBottom> node(n);
+  for (Vertex v : mesh.vertices()) {
+    offset[v] = frame.vertex_normal[v] * (strut_thickness / 2 * frame.mitre[v] * parameters.thickness_scale[v]);
+    node[v] = {builder.add_point(mesh.point(v) + offset[v]), builder.add_point(mesh.point(v) - offset[v])};
+  }
+
+  for (std::size_t r = 0; r < frame.rings.size(); ++r) {
+    const Ring& ring = frame.rings[r];
+    const std::size_t k = ring.halfedges.size();
+    const auto corner_vertex = [&](std::size_t i) { return mesh.source(ring.halfedges[i % k]); };
+    const auto owner = [&](std::size_t i, Part part) {
+      return TriangleOwner{static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(i), part};
+    };
+
+    if (parameters.state[r] == RingState::filled) {
+      const PlaneFrame plane(corner_point(mesh, ring.halfedges[0]), frame.face_normal[r]);
+      std::vector<Point2> polygon;
+      for (std::size_t i = 0; i < k; ++i) polygon.push_back(plane.project(mesh.point(corner_vertex(i))));
+      std::vector<std::array<std::size_t, 3>> triangles;
+      if (triangulate_polygon(polygon, triangles)) {
+        for (const auto& t : triangles) {
+          const Vertex a = corner_vertex(t[0]), b = corner_vertex(t[1]), c = corner_vertex(t[2]);
+          builder.triangle(node[a].top, node[b].top, node[c].top, owner(t[0], Part::top_cap));
+          builder.triangle(node[c].bottom, node[b].bottom, node[a].bottom, owner(t[0], Part::bottom_cap));
+        }
+      } else {
+        // Not simple in projection: a fan around the centroid (the exact check judges it).
+        Point centroid = CGAL::ORIGIN;
+        Vector mean_offset(0, 0, 0);
+        for (std::size_t i = 0; i < k; ++i) {
+          centroid = centroid + (mesh.point(corner_vertex(i)) - CGAL::ORIGIN) / static_cast<double>(k);
+          mean_offset = mean_offset + offset[corner_vertex(i)] / static_cast<double>(k);
+        }
+        const Vector lift = frame.face_normal[r] * std::sqrt(mean_offset.squared_length());
+        const TopBottom hub{builder.add_point(centroid + lift), builder.add_point(centroid - lift)};
+        for (std::size_t i = 0; i < k; ++i) {
+          const Vertex a = corner_vertex(i), b = corner_vertex(i + 1);
+          builder.triangle(node[a].top, node[b].top, hub.top, owner(i, Part::top_cap));
+          builder.triangle(hub.bottom, node[b].bottom, node[a].bottom, owner(i, Part::bottom_cap));
+        }
+      }
+      continue;
+    }
+
+    // Ring points: inset corners (open) or the nodes themselves (flush border).
+    std::vector<TopBottom> ring_point(k);
+    const bool open = parameters.state[r] == RingState::open;
+    const double inset = parameters.inset_scale[r] * strut_width / 2;
+    for (std::size_t i = 0; i < k; ++i) {
+      const Vertex v = corner_vertex(i);
+      if (!open) {
+        ring_point[i] = node[v];
+        continue;
+      }
+      const Point q = mesh.point(v) + ring_corner_offset(mesh, frame, r, i, inset);
+      ring_point[i] = {builder.add_point(q + offset[v]), builder.add_point(q - offset[v])};
+    }
+    if (open) {
+      std::vector<bool> split_from_outer;
+      if (!ring.is_border) split_from_outer = face_inset_2d(mesh, frame, r, inset).diagonal_from_outer;
+      for (std::size_t i = 0; i < k; ++i) {
+        const std::size_t j = (i + 1) % k;
+        const TopBottom &p0 = node[corner_vertex(i)], &p1 = node[corner_vertex(j)];
+        const TopBottom &q0 = ring_point[i], &q1 = ring_point[j];
+        const Mesh& s = out.solid;
+        const bool split = ring.is_border ? CGAL::squared_distance(s.point(p0.top), s.point(q1.top)) <=
+                                                CGAL::squared_distance(s.point(p1.top), s.point(q0.top))
+                                          : static_cast<bool>(split_from_outer[i]);
+        builder.quad({p0.top, p1.top, q1.top, q0.top}, split, owner(i, Part::top_band));
+        builder.quad({p0.bottom, q0.bottom, q1.bottom, p1.bottom}, split, owner(i, Part::bottom_band));
+      }
+    }
+    for (std::size_t i = 0; i < k; ++i) {
+      const TopBottom &a = ring_point[i], &b = ring_point[(i + 1) % k];
+      builder.quad_shorter_split({a.top, b.top, b.bottom, a.bottom}, owner(i, Part::wall));
+    }
+  }
+  return out;
+}
+
+}  // namespace auxmesh::lattice_detail

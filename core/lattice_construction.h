@@ -1,0 +1,75 @@
+// Internal to build_lattice: the direct construction of the lattice solid (like Blender's
+// Wireframe modifier, with border struts at full width) and the per-element parameters that
+// the repair loop changes. Not part of the public API: use core/lattice.h.
+#pragma once
+
+#include "core/mesh_types.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace auxmesh::lattice_detail {
+
+// A ring is a face of the input (index < number of faces) or a border loop, which is treated
+// as the face of the hole it bounds: its "inset" goes outwards, so border struts get their
+// full width too.
+struct Ring {
+  std::vector<Halfedge> halfedges;  // counter-clockwise seen from outside; corner i at source(halfedges[i])
+  bool is_border = false;
+};
+
+enum class RingState : std::uint8_t {
+  open,    // inset corners, walls around the hole (faces) or along the outside (border loops)
+  filled,  // faces only: no hole, the face is capped top and bottom
+  flush,   // border loops only: the outer wall stands on the border edges (half-width struts)
+};
+
+struct Parameters {
+  std::vector<RingState> state;         // by ring
+  std::vector<double> inset_scale;      // by ring: hole inset = scale * strut_width / 2
+  std::vector<double> thickness_scale;  // by vertex: offset = scale * mitre * strut_thickness / 2
+};
+
+enum class Part : std::uint8_t { top_band, bottom_band, wall, top_cap, bottom_cap };
+
+struct TriangleOwner {
+  std::uint32_t ring = 0;
+  std::uint32_t corner = 0;
+  Part part = Part::top_band;
+};
+
+// The fixed geometry of the input: rings, unit normals, mitre factors.
+struct Frame {
+  std::vector<Ring> rings;
+  std::size_t faces = 0;           // rings [0, faces) are faces, the rest border loops
+  std::vector<Vector> vertex_normal;
+  std::vector<double> mitre;       // keeps the offset surfaces strut_thickness/2 from the faces
+  std::vector<Vector> face_normal;
+};
+
+// Precondition: polygons is valid with no removed elements.
+Frame make_frame(const Mesh& polygons);
+
+struct InsetCheck {
+  bool fits = false;
+  std::vector<bool> diagonal_from_outer;  // per corner i: band split along P_i–Q_{i+1}
+};
+
+// Does the hole of face ring r open at inset distance `inset` with a band that tiles the face
+// (2D check in the face plane, exact predicates on the projected coordinates)?
+InsetCheck check_face_inset(const Mesh& polygons, const Frame& frame, std::size_t r, double inset);
+
+struct Construction {
+  Mesh solid;
+  std::vector<TriangleOwner> owner;  // by face index of solid
+};
+
+Construction construct(const Mesh& polygons, const Frame& frame, const Parameters& parameters,
+                       double strut_width, double strut_thickness);
+
+// Last resort: CGAL::alpha_wrap_3 around any triangle mesh (self-intersections allowed): a
+// watertight, 2-manifold, intersection-free wrap at distance `offset`, details above `alpha` kept.
+Mesh alpha_wrap_solid(const Mesh& triangles, double alpha, double offset);
+
+}  // namespace auxmesh::lattice_detail

@@ -1,0 +1,14 @@
+// The alpha-wrap last resort of build_lattice, in its own file: CGAL's wrapper is heavy to compile.
+#include "core/lattice_construction.h"
+
+#include <CGAL/alpha_wrap_3.h>
+
+namespace auxmesh::lattice_detail {
+
+Mesh alpha_wrap_solid(const Mesh& triangles, double alpha, double offset) {
+  Mesh wrap;
+  CGAL::alpha_wrap_3(triangles, alpha, offset, wrap);
+  return wrap;
+}
+
+}  // namespace auxmesh::lattice_detail

@@ -1,0 +1,95 @@
+// check_solid with CGAL Polygon Mesh Processing. EPICK gives exact predicates, so
+// self-intersection, orientation and volume-bounding tests are exact on the stored doubles.
+#include "core/solid_check.h"
+
+#include "core/self_intersections.h"
+
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <iterator>
+#include <vector>
+
+namespace auxmesh {
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+using ComponentMap = boost::iterator_property_map<std::vector<std::size_t>::iterator,
+                                                  boost::property_map<Mesh, boost::face_index_t>::const_type>;
+
+bool has_non_manifold_vertex(const Mesh& mesh) {
+  for (Vertex v : mesh.vertices())
+    if (mesh.is_isolated(v) || PMP::is_non_manifold_vertex(v, mesh)) return true;
+  return false;
+}
+
+// Six times the signed volume of the tetrahedron (origin, triangle), summed per component.
+std::vector<double> component_volumes(const Mesh& mesh, const ComponentMap& component,
+                                      std::size_t components) {
+  std::vector<double> volumes(components, 0.0);
+  for (Face f : mesh.faces()) {
+    const Halfedge h = mesh.halfedge(f);
+    const Point& a = mesh.point(mesh.source(h));
+    const Point& b = mesh.point(mesh.target(h));
+    const Point& c = mesh.point(mesh.target(mesh.next(h)));
+    const Vector va = a - CGAL::ORIGIN, vb = b - CGAL::ORIGIN, vc = c - CGAL::ORIGIN;
+    volumes[component[f]] += CGAL::scalar_product(va, CGAL::cross_product(vb, vc)) / 6.0;
+  }
+  return volumes;
+}
+
+// PMP::is_outward_oriented looks only at the component holding the highest vertex, so it is
+// asked once per component through a filtered view of the mesh.
+bool every_component_outward(const Mesh& mesh, const ComponentMap& component,
+                             std::size_t components) {
+  CGAL::Face_filtered_graph<Mesh> part(mesh);
+  for (std::size_t c = 0; c < components; ++c) {
+    part.set_selected_faces(c, component);
+    if (!PMP::is_outward_oriented(part)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::pair<Face, Face>> find_self_intersections(const Mesh& triangles) {
+  std::vector<std::pair<Face, Face>> pairs;
+  PMP::self_intersections(triangles, std::back_inserter(pairs));
+  return pairs;
+}
+
+SolidCheck check_solid(const Mesh& mesh, const SolidCheckOptions& options) {
+  SolidCheck check;
+  if (mesh.is_empty()) return check;
+  check.triangles = CGAL::is_triangle_mesh(mesh);
+  check.closed = CGAL::is_closed(mesh);
+  check.manifold = mesh.is_valid(false) && !has_non_manifold_vertex(mesh);
+
+  std::vector<std::size_t> component_of(mesh.num_faces(), 0);
+  const auto component = boost::make_iterator_property_map(component_of.begin(), get(boost::face_index, mesh));
+  check.components = PMP::connected_components(mesh, component);
+  const std::vector<double> volumes = component_volumes(mesh, component, check.components);
+  for (double v : volumes) check.volume += v;
+
+  if (check.triangles) {
+    if (options.count_pairs) {
+      check.self_intersecting_pairs = find_self_intersections(mesh).size();
+      check.self_intersecting = check.self_intersecting_pairs > 0;
+    } else {
+      check.self_intersecting = PMP::does_self_intersect(mesh);
+    }
+  }
+  // PMP's volume and orientation tests require a closed triangle mesh without self-intersections.
+  if (check.triangles && check.closed && check.manifold && !check.self_intersecting) {
+    check.bounds_volume = PMP::does_bound_a_volume(mesh);
+    check.outward_oriented = every_component_outward(mesh, component, check.components);
+  }
+  return check;
+}
+
+}  // namespace auxmesh
