@@ -21,8 +21,23 @@ using Clock = std::chrono::steady_clock;
 
 // Insets tried, as fractions of strut_width/2, before a narrow face is filled (clamp policy).
 constexpr double clamp_steps[] = {0.75, 0.5, 0.35, 0.25};
+// Largest lattice area, in units of alpha^2, handed to the alpha wrap (a few minutes).
+constexpr double max_wrap_cells = 2.5e5;
 // Colliding nodes are thinned by halves down to this fraction of strut_thickness.
 constexpr double min_thickness_scale = 0.25;
+
+double surface_area(const Mesh& triangles) {
+  double area = 0;
+  for (Face f : triangles.faces()) {
+    const Halfedge h = triangles.halfedge(f);
+    const Point& a = triangles.point(triangles.source(h));
+    area += std::sqrt(CGAL::cross_product(triangles.point(triangles.target(h)) - a,
+                                          triangles.point(triangles.target(triangles.next(h))) - a)
+                          .squared_length()) /
+            2;
+  }
+  return area;
+}
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -156,10 +171,16 @@ class LatticeBuilder {
     if (!options_.allow_wrap)
       throw TopologyError("lattice: no valid solid after " + std::to_string(result.repair_rounds) +
                           " repair rounds and the alpha-wrap last resort is disabled");
-    const double alpha = std::min(options_.strut_width, options_.strut_thickness) / 2;
+    // The wrap's size grows as area / alpha^2 (minutes for 10^5 triangles): refuse rather than hang.
+    const double alpha = std::min(options_.strut_width, options_.strut_thickness);
+    const double cells = surface_area(solid) / (alpha * alpha);
+    if (cells > max_wrap_cells)
+      throw TopologyError("lattice: no valid solid after " + std::to_string(result.repair_rounds) +
+                          " repair rounds, and the lattice is too large for the alpha-wrap last resort (" +
+                          format_fraction(cells) + " cells of alpha^2); try thinner struts or a larger --size");
     tell("local repairs did not suffice: alpha-wrapping the lattice (alpha " + format_fraction(alpha) + " mm)");
     const auto start = Clock::now();
-    solid = alpha_wrap_solid(solid, alpha, alpha / 10);
+    solid = alpha_wrap_solid(solid, alpha, alpha / 20);
     result.build_seconds += seconds_since(start);
     const auto check_start = Clock::now();
     result.check = check_solid(solid);
@@ -170,7 +191,7 @@ class LatticeBuilder {
     result.repairs.push_back({"alpha_wrap", 1,
                               "local repairs left self-intersections: the whole lattice was replaced by its "
                               "CGAL alpha wrap (alpha " +
-                                  format_fraction(alpha) + " mm, offset " + format_fraction(alpha / 10) +
+                                  format_fraction(alpha) + " mm, offset " + format_fraction(alpha / 20) +
                                   " mm), which rounds edges and may close small holes"});
   }
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -60,15 +61,17 @@ Vector inset_offset(const Point& prev, const Point& cur, const Point& next, cons
 
 Point corner_point(const Mesh& mesh, Halfedge h) { return mesh.point(mesh.source(h)); }
 
-// Inset displacement of corner i of ring r: in the face plane for faces, in the vertex's tangent
-// plane for border loops (they are not planar).
+// Inset displacement of corner i of ring r.
 Vector ring_corner_offset(const Mesh& mesh, const Frame& frame, std::size_t r, std::size_t i, double inset) {
   const Ring& ring = frame.rings[r];
   const std::size_t k = ring.halfedges.size();
   const Halfedge h = ring.halfedges[i];
+  const Point& prev = corner_point(mesh, ring.halfedges[(i + k - 1) % k]);
+  const Point& cur = corner_point(mesh, h);
+  const Point& next = mesh.point(mesh.target(h));
+  // Faces: their (Newell) plane; border loops are not planar: the vertex's tangent plane.
   const Vector& n = ring.is_border ? frame.vertex_normal[mesh.source(h)] : frame.face_normal[r];
-  return inset_offset(corner_point(mesh, ring.halfedges[(i + k - 1) % k]), corner_point(mesh, h),
-                      mesh.point(mesh.target(h)), n, inset);
+  return inset_offset(prev, cur, next, n, inset);
 }
 
 // The 2D picture of a face ring: outer corners P, inset corners Q and the band's split.
@@ -139,36 +142,69 @@ bool band_is_embedded(const FaceInset2D& face) {
   return true;
 }
 
-// Ear clipping of a simple counter-clockwise polygon. Returns false when no ear is found
-// (the projected face is not simple); triangles are then incomplete.
-bool triangulate_polygon(const std::vector<Point2>& polygon, std::vector<std::array<std::size_t, 3>>& triangles) {
-  std::vector<std::size_t> left(polygon.size());
-  for (std::size_t i = 0; i < left.size(); ++i) left[i] = i;
-  while (left.size() > 3) {
-    const std::size_t n = left.size();
-    bool clipped = false;
-    for (std::size_t i = 0; i < n && !clipped; ++i) {
-      const std::size_t a = left[(i + n - 1) % n], b = left[i], c = left[(i + 1) % n];
-      if (!left_turn(polygon[a], polygon[b], polygon[c])) continue;
-      bool empty = true;
-      for (std::size_t other : left) {
-        if (other == a || other == b || other == c) continue;
-        if (CGAL::orientation(polygon[a], polygon[b], polygon[other]) != CGAL::RIGHT_TURN &&
-            CGAL::orientation(polygon[b], polygon[c], polygon[other]) != CGAL::RIGHT_TURN &&
-            CGAL::orientation(polygon[c], polygon[a], polygon[other]) != CGAL::RIGHT_TURN) {
-          empty = false;
-          break;
+bool left_or_on(const Point2& a, const Point2& b, const Point2& c) {
+  return CGAL::orientation(a, b, c) != CGAL::RIGHT_TURN;
+}
+
+// Is chord (i, j) of the simple counter-clockwise polygon inside it and free of its edges?
+// (the cone test of O'Rourke, Computational Geometry in C, §1.6, with exact predicates)
+bool is_diagonal(const std::vector<Point2>& polygon, std::size_t i, std::size_t j) {
+  const std::size_t k = polygon.size();
+  const Point2 &pi = polygon[i], &pj = polygon[j];
+  const Point2 &prev = polygon[(i + k - 1) % k], &next = polygon[(i + 1) % k];
+  const bool in_cone = left_or_on(prev, pi, next) ? left_turn(pi, pj, prev) && left_turn(pj, pi, next)
+                                                  : !(left_or_on(pi, pj, next) && left_or_on(pj, pi, prev));
+  if (!in_cone) return false;
+  const Segment2 chord(pi, pj);
+  for (std::size_t e = 0; e < k; ++e) {
+    const std::size_t f = (e + 1) % k;
+    if (e == i || e == j || f == i || f == j) continue;
+    if (CGAL::do_intersect(chord, Segment2(polygon[e], polygon[f]))) return false;
+  }
+  return true;
+}
+
+// Triangulates a simple counter-clockwise polygon (2D picture of a possibly curved face) with
+// the least total 3D area (dynamic programming, O(k^3)): on curved or folded faces this follows
+// the surface instead of cutting under it, so the caps offset above and below do not meet.
+// Returns false when the projection admits no triangulation (it is not simple).
+bool triangulate_least_area(const std::vector<Point2>& polygon, const std::vector<Point>& points,
+                            std::vector<std::array<std::size_t, 3>>& triangles) {
+  const std::size_t k = polygon.size();
+  std::vector<char> chord_ok(k * k, 0);
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j)
+      chord_ok[i * k + j] = (j == i + 1 || (i == 0 && j == k - 1)) ? 1 : is_diagonal(polygon, i, j);
+  constexpr double none = std::numeric_limits<double>::infinity();
+  std::vector<double> cost(k * k, none);
+  std::vector<std::size_t> apex(k * k, 0);
+  for (std::size_t i = 0; i + 1 < k; ++i) cost[i * k + i + 1] = 0;
+  for (std::size_t span = 2; span < k; ++span)
+    for (std::size_t i = 0; i + span < k; ++i) {
+      const std::size_t j = i + span;
+      if (!chord_ok[i * k + j]) continue;
+      for (std::size_t m = i + 1; m < j; ++m) {
+        if (cost[i * k + m] == none || cost[m * k + j] == none || !left_turn(polygon[i], polygon[m], polygon[j]))
+          continue;
+        const double area = std::sqrt(CGAL::cross_product(points[m] - points[i], points[j] - points[i]).squared_length());
+        const double total = cost[i * k + m] + cost[m * k + j] + area;
+        if (total < cost[i * k + j]) {
+          cost[i * k + j] = total;
+          apex[i * k + j] = m;
         }
       }
-      if (!empty) continue;
-      triangles.push_back({a, b, c});
-      left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
-      clipped = true;
     }
-    if (!clipped) return false;
+  if (cost[k - 1] == none) return false;
+  std::vector<std::array<std::size_t, 2>> todo{{0, k - 1}};
+  while (!todo.empty()) {
+    const auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j < i + 2) continue;
+    const std::size_t m = apex[i * k + j];
+    triangles.push_back({i, m, j});
+    todo.push_back({i, m});
+    todo.push_back({m, j});
   }
-  if (!left_turn(polygon[left[0]], polygon[left[1]], polygon[left[2]])) return false;
-  triangles.push_back({left[0], left[1], left[2]});
   return true;
 }
 
@@ -298,9 +334,13 @@ Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& p
     if (parameters.state[r] == RingState::filled) {
       const PlaneFrame plane(corner_point(mesh, ring.halfedges[0]), frame.face_normal[r]);
       std::vector<Point2> polygon;
-      for (std::size_t i = 0; i < k; ++i) polygon.push_back(plane.project(mesh.point(corner_vertex(i))));
+      std::vector<Point> points;
+      for (std::size_t i = 0; i < k; ++i) {
+        points.push_back(mesh.point(corner_vertex(i)));
+        polygon.push_back(plane.project(points.back()));
+      }
       std::vector<std::array<std::size_t, 3>> triangles;
-      if (triangulate_polygon(polygon, triangles)) {
+      if (triangulate_least_area(polygon, points, triangles)) {
         for (const auto& t : triangles) {
           const Vertex a = corner_vertex(t[0]), b = corner_vertex(t[1]), c = corner_vertex(t[2]);
           builder.triangle(node[a].top, node[b].top, node[c].top, owner(t[0], Part::top_cap));

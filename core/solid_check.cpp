@@ -5,12 +5,11 @@
 #include "core/self_intersections.h"
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/boost/graph/Face_filtered_graph.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <functional>
 #include <iterator>
 #include <vector>
 
@@ -22,9 +21,20 @@ namespace {
 using ComponentMap = boost::iterator_property_map<std::vector<std::size_t>::iterator,
                                                   boost::property_map<Mesh, boost::face_index_t>::const_type>;
 
+// A vertex is non-manifold when its halfedges form more than one umbrella (PMP's
+// is_non_manifold_vertex does the same per vertex but costs O(n) each).
 bool has_non_manifold_vertex(const Mesh& mesh) {
-  for (Vertex v : mesh.vertices())
-    if (mesh.is_isolated(v) || PMP::is_non_manifold_vertex(v, mesh)) return true;
+  std::vector<std::size_t> incoming(mesh.num_vertices(), 0);
+  for (Halfedge h : mesh.halfedges()) ++incoming[mesh.target(h)];
+  for (Vertex v : mesh.vertices()) {
+    if (mesh.is_isolated(v)) return true;
+    std::size_t umbrella = 0;
+    for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+      (void)h;
+      ++umbrella;
+    }
+    if (umbrella != incoming[v]) return true;
+  }
   return false;
 }
 
@@ -43,16 +53,19 @@ std::vector<double> component_volumes(const Mesh& mesh, const ComponentMap& comp
   return volumes;
 }
 
-// PMP::is_outward_oriented looks only at the component holding the highest vertex, so it is
-// asked once per component through a filtered view of the mesh.
-bool every_component_outward(const Mesh& mesh, const ComponentMap& component,
-                             std::size_t components) {
-  CGAL::Face_filtered_graph<Mesh> part(mesh);
-  for (std::size_t c = 0; c < components; ++c) {
-    part.set_selected_faces(c, component);
-    if (!PMP::is_outward_oriented(part)) return false;
-  }
-  return true;
+// Every shell faces away from the material: outward when it is not nested in another shell,
+// inward when it bounds a cavity (PMP::is_outward_oriented alone looks only at the component
+// holding the highest vertex).
+bool every_shell_faces_out(const Mesh& mesh) {
+  std::vector<std::size_t> nesting_levels;
+  std::vector<bool> outward;
+  std::vector<std::size_t> volume_of(mesh.num_faces(), 0);
+  PMP::volume_connected_components(
+      mesh, boost::make_iterator_property_map(volume_of.begin(), get(boost::face_index, mesh)),
+      CGAL::parameters::nesting_levels(std::ref(nesting_levels)).is_cc_outward_oriented(std::ref(outward)));
+  for (std::size_t c = 0; c < outward.size(); ++c)
+    if (outward[c] != (nesting_levels[c] % 2 == 0)) return false;
+  return !outward.empty();
 }
 
 }  // namespace
@@ -87,7 +100,7 @@ SolidCheck check_solid(const Mesh& mesh, const SolidCheckOptions& options) {
   // PMP's volume and orientation tests require a closed triangle mesh without self-intersections.
   if (check.triangles && check.closed && check.manifold && !check.self_intersecting) {
     check.bounds_volume = PMP::does_bound_a_volume(mesh);
-    check.outward_oriented = every_component_outward(mesh, component, check.components);
+    check.outward_oriented = every_shell_faces_out(mesh);
   }
   return check;
 }

@@ -83,13 +83,18 @@ TEST(SolidCheck, boxes_touching_in_one_corner_point_are_not_a_solid) {
   EXPECT_FALSE(check.printable());
 }
 
-TEST(SolidCheck, nested_box_pointing_inwards_bounds_a_volume) {
-  // A cavity: the inner shell points into the cavity, which PMP accepts as a volume, but our
-  // per-component orientation requires every shell to face outwards, so it is not printable.
+TEST(SolidCheck, hollow_box_with_inward_cavity_is_printable) {
+  // A sealed cavity: its shell faces into the cavity, i.e. away from the material.
   const SolidCheck check = check_solid(joined(box(Point(0, 0, 0), 4), box(Point(1, 1, 1), 1, true)));
-  EXPECT_TRUE(check.bounds_volume);
-  EXPECT_FALSE(check.outward_oriented);
+  test::expect_printable(check);
+  EXPECT_EQ(check.components, 2u);
   EXPECT_NEAR(check.volume, 63, 1e-12);
+}
+
+TEST(SolidCheck, cavity_facing_the_material_is_not_outward) {
+  const SolidCheck check = check_solid(joined(box(Point(0, 0, 0), 4), box(Point(1, 1, 1), 1)));
+  EXPECT_FALSE(check.outward_oriented);
+  EXPECT_FALSE(check.printable());
 }
 
 TEST(SolidCheck, degenerate_triangle_counts_as_self_intersection) {
