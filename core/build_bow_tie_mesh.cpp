@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -33,15 +34,13 @@ struct Polygon {
   std::vector<Key> keys;
   FaceKind kind = FaceKind::gap;
   bool alive = true;
+  bool absorb = false;  // to be joined with a neighbouring gap (folded or without area)
 };
 
 // Removes cyclically repeated neighbours (a, a) so that identified corners count once.
 void remove_repeats(std::vector<Key>& keys) {
-  std::vector<Key> out;
-  for (Key k : keys)
-    if (out.empty() || out.back() != k) out.push_back(k);
-  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
-  keys.swap(out);
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  while (keys.size() > 1 && keys.front() == keys.back()) keys.pop_back();
 }
 
 bool has_repeated_key(std::vector<Key> keys) {
@@ -103,7 +102,7 @@ class BowTieMeshBuilder {
   }
 
   std::size_t add_polygon(std::vector<Key> keys, FaceKind kind) {
-    polygons_.push_back({std::move(keys), kind, true});
+    polygons_.push_back({std::move(keys), kind, true, false});
     return polygons_.size() - 1;
   }
 
@@ -165,11 +164,13 @@ class BowTieMeshBuilder {
   }
 
   void add_vertex_gaps() {
+    std::vector<Halfedge> corners;
     for (Vertex v : in_.vertices()) {
       if (in_.is_isolated(v)) continue;
       std::vector<Key> keys;
       if (in_.is_border(v)) keys.push_back(vertex_key(v));
-      for (Halfedge h : internal::incoming_ccw(in_, v)) keys.push_back(corner_key(in_.face(h), v));
+      internal::incoming_ccw(in_, v, corners);
+      for (Halfedge h : corners) keys.push_back(corner_key(in_.face(h), v));
       remove_repeats(keys);
       const Key stay = vertex_key(v);
       const auto first_stay = std::find(keys.begin(), keys.end(), stay);
@@ -179,6 +180,9 @@ class BowTieMeshBuilder {
       }
       // The vertex itself is a corner of the gap (border or unpaired faces): the gap splits
       // there into one polygon per run of moved corners.
+      // A run spanning more than a half turn around v would come out folded over, and one
+      // along a bent border or seam stands upright on the surface: such a piece joins a
+      // neighbouring gap instead (see absorb_degenerate_gaps).
       std::rotate(keys.begin(), first_stay, keys.end());
       std::vector<Key> arc{stay};
       for (std::size_t i = 1; i <= keys.size(); ++i) {
@@ -187,10 +191,27 @@ class BowTieMeshBuilder {
           arc.push_back(k);
           continue;
         }
-        if (arc.size() >= 3) add_polygon(arc, FaceKind::gap);
+        if (arc.size() >= 3) {
+          const std::size_t id = add_polygon(arc, FaceKind::gap);
+          const Vector n = normal(arc), surface = surface_normal(v);
+          // Folded over, or standing (nearly) upright on the surface: no area along it.
+          polygons_[id].absorb = n * surface <= 0.05 * std::sqrt(n.squared_length() * surface.squared_length());
+        }
         arc.assign(1, stay);
       }
     }
+  }
+
+  // The input surface's normal at v: the sum of its faces' (area-weighted) normals.
+  Vector surface_normal(Vertex v) const {
+    Vector n(0, 0, 0);
+    for (Halfedge h : CGAL::halfedges_around_target(in_.halfedge(v), in_)) {
+      if (in_.is_border(h)) continue;
+      std::vector<Point> pts;
+      for (Vertex u : CGAL::vertices_around_face(h, in_)) pts.push_back(in_.point(u));
+      n = n + newell(pts);
+    }
+    return n;
   }
 
   bool merge(long a, long b, FaceKind kind) {
@@ -213,9 +234,10 @@ class BowTieMeshBuilder {
   // On a border vertex where the two faces' corners meet (the end of a wall), the two border
   // edge gaps form half an internal bow tie: one gap face instead of two slivers.
   void join_border_edge_gaps() {
+    std::vector<Halfedge> corners;
     for (Vertex v : in_.vertices()) {
       if (!in_.is_border(v) || in_.degree(v) != 3) continue;
-      const auto corners = internal::incoming_ccw(in_, v);
+      internal::incoming_ccw(in_, v, corners);
       if (corners.size() != 2) continue;
       const Key a = corner_key(in_.face(corners[0]), v), b = corner_key(in_.face(corners[1]), v);
       if (a != b || a >= vertex_key_base_) continue;
@@ -233,19 +255,31 @@ class BowTieMeshBuilder {
     return a + t * (b - a);
   }
 
-  static double twice_area(const std::vector<Point>& pts) {
+  // Twice the vector area of a polygon (Newell's method).
+  static Vector newell(const std::vector<Point>& pts) {
     Vector n(0, 0, 0);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Point &p = pts[i], &q = pts[(i + 1) % pts.size()];
       n = n + Vector((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()),
                      (p.x() - q.x()) * (p.y() + q.y()));
     }
-    return std::sqrt(n.squared_length());
+    return n;
+  }
+  Vector normal(const std::vector<Key>& keys) const {
+    std::vector<Point> pts;
+    for (Key k : keys) pts.push_back(position(k));
+    return newell(pts);
   }
 
   // A gap with (nearly) no area, as where a straight border passes a vertex, joins a gap
   // beside it instead of becoming a sliver face.
   void absorb_degenerate_gaps() {
+    std::vector<std::size_t> candidates;
+    for (std::size_t i = 0; i < polygons_.size(); ++i) {
+      const Polygon& p = polygons_[i];
+      if (p.alive && p.kind == FaceKind::gap && (p.absorb || degenerate(p.keys))) candidates.push_back(i);
+    }
+    if (candidates.empty()) return;
     std::unordered_map<std::uint64_t, long> owner;
     auto directed = [](Key a, Key b) { return (std::uint64_t(a) << 32) | b; };
     for (std::size_t i = 0; i < polygons_.size(); ++i) {
@@ -253,16 +287,23 @@ class BowTieMeshBuilder {
       for (std::size_t k = 0; k < keys.size(); ++k)
         owner[directed(keys[k], keys[(k + 1) % keys.size()])] = static_cast<long>(i);
     }
-    for (std::size_t i = 0; i < polygons_.size(); ++i) {
+    for (std::size_t i : candidates) {
       Polygon& p = polygons_[i];
-      if (!p.alive || p.kind != FaceKind::gap || !degenerate(p.keys)) continue;
-      for (std::size_t k = 0; k < p.keys.size() && polygons_[i].alive; ++k) {
+      if (!p.alive) continue;
+      // Across the longest side first: the chord that has no area on its other side.
+      std::vector<std::size_t> sides(p.keys.size());
+      std::iota(sides.begin(), sides.end(), 0);
+      auto length = [&](std::size_t k) {
+        return CGAL::squared_distance(position(p.keys[k]), position(p.keys[(k + 1) % p.keys.size()]));
+      };
+      std::sort(sides.begin(), sides.end(), [&](std::size_t a, std::size_t b) { return length(a) > length(b); });
+      for (std::size_t k : sides) {
         const auto it = owner.find(directed(p.keys[(k + 1) % p.keys.size()], p.keys[k]));
         if (it == owner.end()) continue;
         const long j = it->second;
         if (merge(j, static_cast<long>(i), FaceKind::gap)) {
-          for (std::size_t m = 0; m < polygons_[j].keys.size(); ++m)
-            owner[directed(polygons_[j].keys[m], polygons_[j].keys[(m + 1) % polygons_[j].keys.size()])] = j;
+          const auto& merged = polygons_[j].keys;
+          for (std::size_t m = 0; m < merged.size(); ++m) owner[directed(merged[m], merged[(m + 1) % merged.size()])] = j;
           break;
         }
       }
@@ -270,12 +311,10 @@ class BowTieMeshBuilder {
   }
 
   bool degenerate(const std::vector<Key>& keys) const {
-    std::vector<Point> pts;
     double longest = 0;
-    for (Key k : keys) pts.push_back(position(k));
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      longest = std::max(longest, CGAL::squared_distance(pts[i], pts[(i + 1) % pts.size()]));
-    return twice_area(pts) <= 1e-9 * longest;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      longest = std::max(longest, CGAL::squared_distance(position(keys[i]), position(keys[(i + 1) % keys.size()])));
+    return std::sqrt(normal(keys).squared_length()) <= 1e-9 * longest;
   }
 
   Mesh assemble() {
@@ -286,6 +325,13 @@ class BowTieMeshBuilder {
     auto origin_fraction = out.add_property_map<Vertex, double>(prop::origin_fraction, 0.0).first;
     std::vector<Vertex> vertex_of(vertex_key_base_ + in_.num_vertices(), Vertex());
     std::vector<Vertex> corners;
+    std::size_t faces = 0, corner_count = 0;
+    for (const Polygon& p : polygons_) {
+      faces += p.alive ? 1 : 0;
+      corner_count += p.alive ? p.keys.size() : 0;
+    }
+    // Every output vertex has degree 3 or more, so it is a corner of 3 faces or more.
+    out.reserve(corner_count / 3 + in_.number_of_vertices(), corner_count / 2 + in_.number_of_edges(), faces);
     for (std::size_t i = 0; i < polygons_.size(); ++i) {
       const Polygon& p = polygons_[i];
       if (!p.alive) continue;
