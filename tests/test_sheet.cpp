@@ -5,10 +5,8 @@
 #include "core/sheet_outline.h"
 #include "core/sheet_region.h"
 #include "core/sheet_solid.h"
+#include "core/solid_check.h"
 
-#include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,8 +16,6 @@
 
 namespace auxmesh {
 namespace {
-
-namespace PMP = CGAL::Polygon_mesh_processing;
 
 constexpr double s_default = 3.0 / 8.0, t_default = 1.0 / 8.0;
 
@@ -368,21 +364,24 @@ TEST(SheetRegion, without_border_the_pattern_is_cut_at_the_outline) {
 // ---------------------------------------------------------------------------------------------
 // Extrusion
 
-void expect_valid_solid(const Mesh& solid) {
-  EXPECT_TRUE(solid.is_valid(false));
-  EXPECT_TRUE(CGAL::is_closed(solid));
-  EXPECT_TRUE(CGAL::is_triangle_mesh(solid));
-  EXPECT_FALSE(PMP::does_self_intersect(solid));
-  EXPECT_TRUE(PMP::does_bound_a_volume(solid));
-  EXPECT_TRUE(PMP::is_outward_oriented(solid));
+// The checks of the lattice issue (exact, CGAL PMP); returns the solid's volume.
+double expect_valid_solid(const Mesh& solid) {
+  SolidCheck check = check_solid(solid);
+  EXPECT_TRUE(check.triangles);
+  EXPECT_TRUE(check.closed);
+  EXPECT_TRUE(check.manifold);
+  EXPECT_FALSE(check.self_intersecting);
+  EXPECT_TRUE(check.bounds_volume);
+  EXPECT_TRUE(check.outward_oriented);
+  EXPECT_EQ(check.components, 1u);
+  return check.volume;
 }
 
 TEST(SheetSolid, square_with_a_hole_extrudes_to_a_closed_ring) {
   PolygonWithHoles square = rectangle_outline(10, 10);
   square.holes.push_back({{3, 3}, {3, 7}, {7, 7}, {7, 3}});
   Mesh solid = extrude_region({square}, 2);
-  expect_valid_solid(solid);
-  EXPECT_NEAR(PMP::volume(solid), (100 - 16) * 2, 1e-9);
+  EXPECT_NEAR(expect_valid_solid(solid), (100 - 16) * 2, 1e-9);
   // A solid ring: genus 1, Euler characteristic 0; 8 corners, each at top and bottom.
   EXPECT_EQ(solid.number_of_vertices(), 16u);
   long chi = long(solid.number_of_vertices()) - long(solid.number_of_edges()) + long(solid.number_of_faces());
@@ -394,8 +393,7 @@ TEST(SheetSolid, sheet_region_extrudes_to_a_valid_solid_of_area_times_thickness)
   SheetRegion region = build_sheet_region(rectangle_outline(rc.width(), rc.height()),
                                           regular_cells(rc.pattern()), {rc.strut, rc.border});
   Mesh solid = extrude_region(region.region, 1.5);
-  expect_valid_solid(solid);
-  EXPECT_NEAR(PMP::volume(solid), 1.5 * region.material_area_mm2, 1e-9 * region.material_area_mm2);
+  EXPECT_NEAR(expect_valid_solid(solid), 1.5 * region.material_area_mm2, 1e-9 * region.material_area_mm2);
   long chi = long(solid.number_of_vertices()) - long(solid.number_of_edges()) + long(solid.number_of_faces());
   EXPECT_EQ(chi, 2 - 2 * long(region.openings));  // one handle per opening
 }
@@ -477,8 +475,7 @@ std::vector<std::pair<std::size_t, std::size_t>> neighbouring_cells(const std::v
 
 void expect_sheet_solid(const SheetResult& sheet, const SheetOptions& options) {
   ASSERT_EQ(sheet.region.size(), 1u);
-  expect_valid_solid(sheet.solid);
-  EXPECT_NEAR(PMP::volume(sheet.solid), options.thickness_mm * sheet.material_area_mm2, 1e-8 * sheet.material_area_mm2);
+  EXPECT_NEAR(expect_valid_solid(sheet.solid), options.thickness_mm * sheet.material_area_mm2, 1e-8 * sheet.material_area_mm2);
   EXPECT_NEAR(sheet.porosity, 1 - sheet.material_area_mm2 / sheet.outline_area_mm2, 1e-12);
 }
 
