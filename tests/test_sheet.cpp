@@ -7,6 +7,8 @@
 #include "core/sheet_solid.h"
 #include "core/solid_check.h"
 
+#include "lattice_test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -364,15 +366,10 @@ TEST(SheetRegion, without_border_the_pattern_is_cut_at_the_outline) {
 // ---------------------------------------------------------------------------------------------
 // Extrusion
 
-// The checks of the lattice issue (exact, CGAL PMP); returns the solid's volume.
+// The checks of the lattice issue (exact, CGAL PMP), one piece; returns the solid's volume.
 double expect_valid_solid(const Mesh& solid) {
   SolidCheck check = check_solid(solid);
-  EXPECT_TRUE(check.triangles);
-  EXPECT_TRUE(check.closed);
-  EXPECT_TRUE(check.manifold);
-  EXPECT_FALSE(check.self_intersecting);
-  EXPECT_TRUE(check.bounds_volume);
-  EXPECT_TRUE(check.outward_oriented);
+  test::expect_printable(check);
   EXPECT_EQ(check.components, 1u);
   return check.volume;
 }
