@@ -1,0 +1,158 @@
+// auxmesh lattice IN -o OUT: quad mesh (extraction first) or any polygon mesh -> printable
+// strut lattice, checked exactly before it is written.
+#include "core/errors.h"
+#include "core/lattice.h"
+#include "io/read_mesh.h"
+#include "io/write_mesh.h"
+#include "tools/cli_common.h"
+#include "tools/commands.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+namespace auxmesh::cli {
+namespace {
+
+bool all_quads(const PolygonSoup& soup) {
+  for (const auto& f : soup.faces)
+    if (f.size() != 4) return false;
+  return !soup.faces.empty();
+}
+
+// Scales `mesh` about the origin so that its longest bounding-box side is `size`, or by `scale`.
+double scale_mesh(Mesh& mesh, std::optional<double> size, std::optional<double> scale) {
+  double factor = scale.value_or(1.0);
+  if (size) {
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (Vertex v : mesh.vertices())
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], mesh.point(v)[k]);
+        hi[k] = std::max(hi[k], mesh.point(v)[k]);
+      }
+    const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    if (!(longest > 0)) throw InvalidInputError("--size: the model has no extent to scale");
+    factor = *size / longest;
+  }
+  if (factor != 1.0)
+    for (Vertex v : mesh.vertices()) {
+      const Point& p = mesh.point(v);
+      mesh.point(v) = Point(p.x() * factor, p.y() * factor, p.z() * factor);
+    }
+  return factor;
+}
+
+struct LatticeCommand {
+  std::filesystem::path input, output, report;
+  ExtractOptions extract;
+  MeshCheckOptions check;
+  LatticeOptions lattice;
+  std::optional<double> size, scale;
+  bool ascii = false;
+  std::string narrow = "fill";
+
+  void run() {
+    check_output_path(input, output, {".stl", ".3mf", ".obj", ".off", ".ply"});
+    if (!report.empty()) check_output_path(input, report, {".json"});
+    if (size && !(*size > 0 && std::isfinite(*size))) throw InvalidInputError("--size must be a positive number of mm");
+    if (scale && !(*scale > 0 && std::isfinite(*scale))) throw InvalidInputError("--scale must be a positive factor");
+    lattice.narrow_faces = narrow == "clamp" ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
+    if (isatty(STDERR_FILENO)) lattice.progress = [](const std::string& stage) { std::cerr << "  ... " << stage << "\n"; };
+
+    const PolygonSoup soup = read_polygon_soup(input);
+    const bool quads = all_quads(soup) || check.allow_non_quads;
+    MeshCheckOptions as_polygons = check;
+    as_polygons.require_quads = quads;
+    Mesh mesh = build_checked_mesh(soup, input.string(), as_polygons);
+    const auto start = std::chrono::steady_clock::now();
+    std::optional<ExtractResult> extracted;
+    if (quads) {
+      extracted = extract_bow_ties(mesh, extract);
+      print_extraction_table(std::cerr, input.string(), *extracted);
+      mesh = std::move(extracted->bow_tie_mesh);
+    } else {
+      std::cerr << input.string() << ": not a quad mesh: its " << mesh.number_of_faces()
+                << " faces are taken as they are (every edge a strut)\n";
+    }
+    const double factor = scale_mesh(mesh, size, scale);
+    const LatticeResult result = build_lattice(mesh, lattice);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!result.check.printable())
+      throw TopologyError(output.string() + ": the lattice failed its checks; nothing written");
+    WriteOptions write;
+    write.ascii_stl = ascii;
+    write_mesh(result.solid, output, write);
+    print_summary(result, factor, seconds);
+    if (!report.empty()) write_report(report, lattice_report(extracted, result, factor, seconds));
+  }
+
+  void print_summary(const LatticeResult& r, double factor, double seconds) const {
+    std::fprintf(stderr, "lattice: %zu struts, %zu triangles, %zu part(s), volume %.1f mm3, scale %g\n", r.struts,
+                 std::size_t(r.solid.number_of_faces()), r.check.components, r.check.volume, factor);
+    std::fprintf(stderr, "  checks: closed %s, manifold %s, self-intersecting %s, bounds a volume %s, outward %s\n",
+                 r.check.closed ? "yes" : "NO", r.check.manifold ? "yes" : "NO",
+                 r.check.self_intersecting ? "YES" : "no", r.check.bounds_volume ? "yes" : "NO",
+                 r.check.outward_oriented ? "yes" : "NO");
+    for (const LatticeRepair& repair : r.repairs)
+      std::fprintf(stderr, "  repair: %s x%zu (%s)\n", repair.action.c_str(), repair.count, repair.reason.c_str());
+    std::fprintf(stderr, "  strut width %g mm, thickness %g mm; %.2f s (build %.2f s, exact check %.2f s)\n",
+                 lattice.strut_width, lattice.strut_thickness, seconds, r.build_seconds, r.check_seconds);
+    std::fprintf(stderr, "wrote %s\n", output.string().c_str());
+  }
+
+  nlohmann::json lattice_report(const std::optional<ExtractResult>& extracted, const LatticeResult& r, double factor,
+                                double seconds) const {
+    nlohmann::json j = extracted ? extraction_report(*extracted) : nlohmann::json::object();
+    if (extracted) j["extract_seconds"] = extracted->seconds;
+    nlohmann::json repairs = nlohmann::json::array();
+    for (const LatticeRepair& repair : r.repairs)
+      repairs.push_back({{"action", repair.action}, {"count", repair.count}, {"reason", repair.reason}});
+    j.update({{"closed", r.check.closed},
+              {"manifold", r.check.manifold},
+              {"self_intersecting", r.check.self_intersecting},
+              {"bounds_volume", r.check.bounds_volume},
+              {"outward_oriented", r.check.outward_oriented},
+              {"components", r.check.components},
+              {"triangles", r.solid.number_of_faces()},
+              {"volume_mm3", r.check.volume},
+              {"strut_width_mm", lattice.strut_width},
+              {"strut_thickness_mm", lattice.strut_thickness},
+              {"scale", factor},
+              {"struts", r.struts},
+              {"wrapped", r.wrapped},
+              {"repairs", repairs},
+              {"build_seconds", r.build_seconds},
+              {"check_seconds", r.check_seconds},
+              {"seconds", seconds}});
+    return j;
+  }
+};
+
+void add_lattice(CLI::App& app) {
+  auto command = std::make_shared<LatticeCommand>();
+  CLI::App* sub = app.add_subcommand("lattice", "quad or bow tie mesh -> printable strut lattice (STL, 3MF, OBJ, OFF, PLY)");
+  sub->add_option("input", command->input, "quad mesh (extracted first), bow tie mesh, or any polygon mesh")->required();
+  sub->add_option("-o,--output", command->output, "solid: .stl (binary), .3mf, .obj, .off, .ply")->required();
+  auto* size = sub->add_option("--size", command->size, "scale so the longest bounding-box side is this many mm");
+  sub->add_option("--scale", command->scale, "scale by this factor (the input is then in mm)")->excludes(size);
+  sub->add_option("--strut-width", command->lattice.strut_width, "strut width in the surface, mm")->capture_default_str();
+  sub->add_option("--strut-thickness", command->lattice.strut_thickness, "strut thickness along the normal, mm")
+      ->capture_default_str();
+  sub->add_option("--narrow-faces", command->narrow, "where a hole cannot open at full strut width: fill or clamp")
+      ->check(CLI::IsMember({"fill", "clamp"}))->capture_default_str();
+  sub->add_flag("--ascii", command->ascii, "ASCII STL instead of binary");
+  sub->add_option("--report", command->report, "write the counts and checks as JSON to this file");
+  sub->add_flag("--allow-non-quads", command->check.allow_non_quads, "extract from a quad-dominant mesh (non-quads become gaps)");
+  add_extract_options(*sub, command->extract);
+  sub->callback([command] { command->run(); });
+}
+
+const Registration registration{40, add_lattice};
+
+}  // namespace
+}  // namespace auxmesh::cli
