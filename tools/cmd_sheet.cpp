@@ -96,7 +96,7 @@ nlohmann::json report_of(const SheetResult& sheet, const SolidCheck& check, cons
 void run_sheet(SheetArguments& arguments) {
   auto start = std::chrono::steady_clock::now();
   check_output_path(arguments.outline, arguments.output, {".stl", ".3mf", ".obj", ".off", ".ply", ".svg"});
-  if (!arguments.report.empty()) check_output_folder(arguments.report);
+  if (!arguments.report.empty()) check_output_path(arguments.outline, arguments.report, {".json"});
   arguments.sheet.grade = grading_from_string(arguments.grade);
   arguments.sheet.border_mm = arguments.border_mm;
   PolygonWithHoles outline = read_outline(arguments);
