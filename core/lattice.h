@@ -20,8 +20,10 @@ enum class NarrowFacePolicy {
 };
 
 struct LatticeOptions {
-  double strut_width = 1.0;      // mm, in the surface: 2.5 extrusion widths of a 0.4 mm nozzle
-  double strut_thickness = 1.0;  // mm, along the surface normal: 5 layers of 0.2 mm
+  // Two 0.4 mm extrusion widths by four 0.2 mm layers: the 100 mm goblet's lattice then slices
+  // faster than the goblet and with a quarter of its filament (docs/performance.md).
+  double strut_width = 0.8;      // mm, in the surface
+  double strut_thickness = 0.8;  // mm, along the surface normal
   NarrowFacePolicy narrow_faces = NarrowFacePolicy::fill;
   int max_repair_rounds = 6;     // exact check + local repair rounds before the last resort
   bool allow_wrap = true;        // last resort: CGAL::alpha_wrap_3 of the whole lattice

@@ -107,8 +107,10 @@ struct LatticeCommand {
 
   nlohmann::json lattice_report(const std::optional<ExtractResult>& extracted, const LatticeResult& r, double factor,
                                 double seconds) const {
-    nlohmann::json j = extracted ? extraction_report(*extracted) : nlohmann::json::object();
-    if (extracted) j["extract_seconds"] = extracted->seconds;
+    // A mesh taken as it is had no extraction: its extraction counts are all zero.
+    nlohmann::json j = extraction_report(extracted.value_or(ExtractResult{}));
+    j["extracted"] = extracted.has_value();
+    j["extract_seconds"] = j["seconds"];
     nlohmann::json repairs = nlohmann::json::array();
     for (const LatticeRepair& repair : r.repairs)
       repairs.push_back({{"action", repair.action}, {"count", repair.count}, {"reason", repair.reason}});

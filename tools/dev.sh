@@ -37,7 +37,10 @@ case "${1:-}" in
     build build
     mkdir -p out
     ./build/auxmesh extract models/goblet.obj -o out/goblet_bowties.ply --report out/goblet_extract.json
-    echo "wrote out/goblet_bowties.ply and out/goblet_extract.json"
+    ./build/auxmesh lattice models/goblet.obj -o out/goblet_lattice.stl --size 100 --report out/goblet_lattice.json
+    ./build/auxmesh model goblet --size 100 -o out/goblet_100mm.obj
+    ./build/auxmesh estimate out/goblet_lattice.stl --compare out/goblet_100mm.obj --report out/goblet_estimate.json
+    echo "wrote out/goblet_bowties.ply, out/goblet_lattice.stl and their JSON reports"
     ;;
   test)
     install_deps
