@@ -290,15 +290,13 @@ std::vector<QuirkyInput> quirky_inputs() {
   };
 }
 
-std::vector<CorpusFile> fuzz_reader_corpus() {
+std::vector<CorpusFile> fuzz_corpus() {
   const std::filesystem::path corpus = std::filesystem::path(AUXMESH_MODELS_DIR).parent_path() / "tests/fuzz/corpus";
   std::vector<CorpusFile> files;
-  for (const char* format : {"obj", "off", "ply", "stl"}) {
-    const std::filesystem::path folder = corpus / (std::string("read_") + format);
-    if (!std::filesystem::is_directory(folder)) continue;
-    for (const auto& entry : std::filesystem::directory_iterator(folder))
-      if (entry.is_regular_file()) files.push_back({format, entry.path()});
-  }
+  if (!std::filesystem::is_directory(corpus)) return files;
+  for (const auto& folder : std::filesystem::directory_iterator(corpus))
+    for (const auto& entry : std::filesystem::directory_iterator(folder.path()))
+      if (entry.is_regular_file()) files.push_back({folder.path().filename().string(), entry.path()});
   std::sort(files.begin(), files.end(), [](const CorpusFile& a, const CorpusFile& b) { return a.file < b.file; });
   return files;
 }

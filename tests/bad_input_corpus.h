@@ -34,13 +34,13 @@ struct QuirkyInput {
 
 std::vector<QuirkyInput> quirky_inputs();
 
-// The reader fuzzers' corpus (tests/fuzz/corpus/read_FORMAT/*: seeds and the inputs that once
-// crashed), with the format each is read as.
+// The fuzz targets' corpus (tests/fuzz/corpus/TARGET/*: seeds and the inputs that once failed),
+// with the target each belongs to ("read_obj", ..., "extract").
 struct CorpusFile {
-  std::string format;  // "obj", "off", "ply" or "stl"
+  std::string target;
   std::filesystem::path file;
 };
-std::vector<CorpusFile> fuzz_reader_corpus();
+std::vector<CorpusFile> fuzz_corpus();
 
 // The good-mesh corpus: the sample models (models/*.obj) and the valid pure-quad meshes of
 // ../shared/data when present; auxmesh must process every one.
@@ -54,7 +54,8 @@ struct MeasuredRun {
 };
 
 // Runs a shell command line and measures it (wait4's resource usage covers the children the
-// shell and `timeout` wait for).
+// shell and `timeout` wait for). The peak includes the forked copy of the calling test process
+// before exec (a few MiB): an upper bound on the command's own peak.
 MeasuredRun run_measured(const std::string& command);
 
 // True when this build (and so the auxmesh binary built beside it) uses AddressSanitizer,

@@ -4,11 +4,11 @@
 // like their plain versions; the fuzzers' corpus files are read or refused cleanly.
 #include "bad_input_corpus.h"
 
-#include "core/mesh_check.h"
-#include "io/read_formats.h"
 #include "mesh_test_helpers.h"
+#include "tests/fuzz/fuzz_checks.h"
 
 #include <fstream>
+#include <functional>
 #include <map>
 
 namespace auxmesh {
@@ -129,28 +129,29 @@ TEST(HugeInput, one_hundred_megabyte_line_of_garbage_is_refused_in_bounded_memor
   EXPECT_EQ(folder_listing(folder.path()), std::vector<std::string>{"huge_line.obj"});
 }
 
-// Seeds and former crashes of the reader fuzzers: read, then checked, refusing only with
-// InvalidInputError (a TopologyError from the check would be a bug, so it fails too).
-TEST(FuzzCorpus, every_file_is_read_or_refused_cleanly) {
-  using Reader = PolygonSoup (*)(const std::string&, std::string_view);
-  const std::map<std::string, Reader> readers{{"obj", io_internal::read_obj},
-                                              {"off", io_internal::read_off},
-                                              {"ply", io_internal::read_ply},
-                                              {"stl", io_internal::read_stl}};
-  const auto corpus = robustness::fuzz_reader_corpus();
-  if (corpus.empty()) GTEST_SKIP() << "no fuzz corpus in tests/fuzz/corpus";
-  std::size_t read = 0;
-  for (const auto& [format, file] : corpus) {
+// Seeds and former failures of the fuzz targets pass the targets' own checks (so a fixed crash
+// stays fixed in the ordinary test run, without clang or libFuzzer).
+TEST(FuzzCorpus, every_seed_and_former_failure_passes_the_fuzz_checks) {
+  using fuzzing::check_reading;
+  const std::map<std::string, std::function<std::string(std::string_view)>> checks{
+      {"read_obj", [](std::string_view bytes) { return check_reading(io_internal::read_obj, bytes); }},
+      {"read_off", [](std::string_view bytes) { return check_reading(io_internal::read_off, bytes); }},
+      {"read_ply", [](std::string_view bytes) { return check_reading(io_internal::read_ply, bytes); }},
+      {"read_stl", [](std::string_view bytes) { return check_reading(io_internal::read_stl, bytes); }},
+      {"extract", fuzzing::check_extraction},
+  };
+  std::map<std::string, std::size_t> files_per_target;
+  for (const auto& [target, file] : robustness::fuzz_corpus()) {
+    SCOPED_TRACE(file.string());
+    ASSERT_TRUE(checks.count(target)) << "no check for fuzz target " << target;
+    ++files_per_target[target];
     try {
-      const PolygonSoup soup = readers.at(format)(file.string(), file_bytes(file));
-      build_checked_mesh(soup, file.string(), {.allow_non_quads = true});
-      ++read;
-    } catch (const InvalidInputError&) {
+      EXPECT_EQ(checks.at(target)(file_bytes(file)), "");
     } catch (const std::exception& error) {
-      ADD_FAILURE() << file << ": " << error.what();
+      ADD_FAILURE() << "escaped: " << error.what();
     }
   }
-  EXPECT_GT(read, 0u) << "the seeds include valid meshes";
+  for (const auto& [target, check] : checks) EXPECT_GT(files_per_target[target], 0u) << "no seeds for " << target;
 }
 
 }  // namespace

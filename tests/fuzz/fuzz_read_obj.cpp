@@ -1,0 +1,7 @@
+// libFuzzer target: the OBJ reader and the mesh check on any bytes (see tests/fuzz/README.md).
+#include "tests/fuzz/fuzz_checks.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace auxmesh::fuzzing;
+  return abort_on_problem("fuzz_read_obj", check_reading(auxmesh::io_internal::read_obj, bytes_of(data, size)));
+}
