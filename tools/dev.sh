@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The two Quick start commands of the README:
 #   bash tools/dev.sh demo   installs what is missing, builds, and runs the main job on models/goblet.obj
-#   bash tools/dev.sh test   installs what is missing, builds, and runs the whole test suite
+#   bash tools/dev.sh test   installs what is missing, builds, and runs the whole test suite: the
+#                            unit tests, then (tools/ci_sanitize.sh) the same under ASan and UBSan
+#                            with clang and each fuzz target for 30 s
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -43,6 +45,7 @@ case "${1:-}" in
     install_deps
     build build -DAUXMESH_WERROR=ON
     (cd build && ctest --output-on-failure -j "$(nproc)")
+    bash tools/ci_sanitize.sh
     ;;
   *)
     echo "usage: bash tools/dev.sh demo|test" >&2

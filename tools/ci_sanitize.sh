@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The sanitizer stage of CI (run by `bash tools/dev.sh test`): builds auxmesh, its unit tests and
+# the fuzz targets with clang, AddressSanitizer and UndefinedBehaviorSanitizer (tests/fuzz/
+# CMakeLists.txt), then runs every unit test and each fuzz target for AUXMESH_FUZZ_SECONDS
+# (default 30). Any sanitizer report, leak, fuzzer crash or failing test fails the stage.
+#   bash tools/ci_sanitize.sh            build in build-sanitize, run everything
+#   AUXMESH_FUZZ_SECONDS=600 bash tools/ci_sanitize.sh    fuzz longer
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+dir=build-sanitize
+seconds=${AUXMESH_FUZZ_SECONDS:-30}
+
+CXX=clang++ cmake -S tests/fuzz -B "$dir" -G Ninja -DAUXMESH_FUZZ_SECONDS="$seconds" >/dev/null
+cmake --build "$dir" -j "$(nproc)" --target auxmesh auxmesh_tests fuzzers
+
+# Exit codes no test expects (auxmesh itself exits 1 on bad input, 3 on an internal error), so
+# that a report inside a child process fails the test that ran it even if the output is not read.
+export ASAN_OPTIONS=detect_leaks=1:exitcode=86:check_initialization_order=1:strict_init_order=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=87
+ctest --test-dir "$dir" --output-on-failure -j "$(nproc)"
