@@ -46,13 +46,16 @@ void check_output_path(const std::filesystem::path& input, const std::filesystem
     for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
     throw InvalidInputError(output.string() + ": unknown output format '" + ext + "' (use " + list + ")");
   }
+  check_output_folder(output);
   std::error_code ec;
   if (std::filesystem::equivalent(input, output, ec))
     throw InvalidInputError(output.string() + ": the output would overwrite the input");
-  // Checked here too (write_file_atomically does) so that a missing folder costs no work.
-  const std::filesystem::path folder = output.has_parent_path() ? output.parent_path() : ".";
-  if (!std::filesystem::is_directory(folder, ec))
-    throw IOError(output.string() + ": folder " + folder.string() + " does not exist");
+}
+
+void check_output_folder(const std::filesystem::path& file) {
+  const std::filesystem::path folder = file.parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw IOError(file.string() + ": folder " + folder.string() + " does not exist");
 }
 
 nlohmann::json extraction_report(const ExtractResult& r) {
