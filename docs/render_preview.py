@@ -1,24 +1,43 @@
-# Renders a bow tie mesh PLY written by `auxmesh extract` (faces coloured by kind) to a PNG,
-# headless:  blender -b --python docs/render_preview.py -- IN.ply OUT.png
+# Renders a bow tie mesh PLY written by `auxmesh extract` (faces coloured by kind), or a lattice
+# STL (one colour), to a PNG, headless:  blender -b --python docs/render_preview.py -- IN OUT.png
 import sys, math
 import bpy
 
 args = sys.argv[sys.argv.index("--") + 1:]
 src, dst = args[0], args[1]
 
-# Read the ASCII PLY auxmesh writes: vertices, then faces "n i0 .. in-1 r g b".
-with open(src) as f:
+def read_stl(path):
+    import struct
+    data = open(path, "rb").read()
+    count = struct.unpack_from("<I", data, 80)[0]
+    index, verts, faces = {}, [], []
+    for t in range(count):
+        corners = []
+        for k in range(3):
+            p = struct.unpack_from("<3f", data, 84 + 50 * t + 12 + 12 * k)
+            corners.append(index.setdefault(p, len(index)))
+            if len(index) > len(verts): verts.append(p)
+        faces.append(corners)
+    return verts, faces
+
+if src.lower().endswith(".stl"):
+    verts, faces = read_stl(src)
+    colours = [(200, 120, 60)] * len(faces)
+    lines = None
+else:
+  with open(src) as f:
     lines = f.read().split("\n")
 nv = nf = 0
 i = 0
-while not lines[i].startswith("end_header"):
+while lines and not lines[i].startswith("end_header"):
     w = lines[i].split()
     if w[:2] == ["element", "vertex"]: nv = int(w[2])
     if w[:2] == ["element", "face"]: nf = int(w[2])
     i += 1
-i += 1
-verts = [tuple(map(float, lines[i + k].split()[:3])) for k in range(nv)]
-faces, colours = [], []
+if lines:
+  i += 1
+  verts = [tuple(map(float, lines[i + k].split()[:3])) for k in range(nv)]
+  faces, colours = [], []
 for k in range(nf):
     w = list(map(int, lines[i + nv + k].split()))
     n = w[0]
