@@ -174,7 +174,7 @@ class LatticeBuilder {
     // The wrap's size grows as area / alpha^2 (minutes for 10^5 triangles): refuse rather than hang.
     const double alpha = std::min(options_.strut_width, options_.strut_thickness);
     const double cells = surface_area(solid) / (alpha * alpha);
-    if (cells > max_wrap_cells)
+    if (!(cells <= max_wrap_cells))  // NaN too: an area overflowed (coordinates beyond 1e154), the wrap would crash
       throw TopologyError("lattice: no valid solid after " + std::to_string(result.repair_rounds) +
                           " repair rounds, and the lattice is too large for the alpha-wrap last resort (" +
                           format_fraction(cells) + " cells of alpha^2); try thinner struts or a larger --size");
