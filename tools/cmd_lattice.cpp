@@ -25,17 +25,21 @@ bool all_quads(const PolygonSoup& soup) {
   return !soup.faces.empty();
 }
 
+double longest_side(const Mesh& mesh) {
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (Vertex v : mesh.vertices())
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], mesh.point(v)[k]);
+      hi[k] = std::max(hi[k], mesh.point(v)[k]);
+    }
+  return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+}
+
 // Scales `mesh` about the origin so that its longest bounding-box side is `size`, or by `scale`.
 double scale_mesh(Mesh& mesh, std::optional<double> size, std::optional<double> scale) {
   double factor = scale.value_or(1.0);
   if (size) {
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (Vertex v : mesh.vertices())
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], mesh.point(v)[k]);
-        hi[k] = std::max(hi[k], mesh.point(v)[k]);
-      }
-    const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double longest = longest_side(mesh);
     if (!(longest > 0)) throw InvalidInputError("--size: the model has no extent to scale");
     factor = *size / longest;
   }
@@ -80,6 +84,7 @@ struct LatticeCommand {
                 << " faces are taken as they are (every edge a strut)\n";
     }
     const double factor = scale_mesh(mesh, size, scale);
+    check_extent(longest_side(mesh));
     const LatticeResult result = build_lattice(mesh, lattice);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!result.check.printable())
@@ -89,6 +94,23 @@ struct LatticeCommand {
     write_mesh(result.solid, output, write);
     print_summary(result, factor, seconds);
     if (!report.empty()) write_report(report, lattice_report(extracted, result, factor, seconds));
+  }
+
+  // Struts as wide as the whole model leave no lattice, and beyond a kilometre (no printer) the
+  // millimetre offsets of the struts drown in the coordinates' rounding: refused before building.
+  void check_extent(double longest) const {
+    char text[160];
+    if (!(longest <= 1e6)) {
+      std::snprintf(text, sizeof text, "the model would be %g mm long, more than 1000000 mm (check --size or --scale)",
+                    longest);
+      throw InvalidInputError(text);
+    }
+    const double widest = std::max(lattice.strut_width, lattice.strut_thickness);
+    if (widest > 0 && !(widest < longest)) {  // non-positive sizes: build_lattice says so
+      std::snprintf(text, sizeof text, "--strut-width %g mm and --strut-thickness %g mm: a strut as wide as the model "
+                    "(its longest side is %g mm) leaves no lattice", lattice.strut_width, lattice.strut_thickness, longest);
+      throw InvalidInputError(text);
+    }
   }
 
   void print_summary(const LatticeResult& r, double factor, double seconds) const {
