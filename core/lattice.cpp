@@ -7,8 +7,6 @@
 #include "core/lattice_construction.h"
 #include "core/self_intersections.h"
 
-#include <CGAL/boost/graph/iterator.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,8 +23,8 @@ using Clock = std::chrono::steady_clock;
 constexpr double clamp_steps[] = {0.75, 0.5, 0.35, 0.25};
 // Largest lattice area, in units of alpha^2, handed to the alpha wrap (a few minutes).
 constexpr double max_wrap_cells = 2.5e5;
-// A colliding side of a node is thinned by halves down to this fraction of its offset.
-constexpr double min_side_scale = 1.0 / 16;
+// Colliding nodes are thinned by halves down to this fraction of strut_thickness.
+constexpr double min_thickness_scale = 0.25;
 
 double surface_area(const Mesh& triangles) {
   double area = 0;
@@ -51,8 +49,7 @@ class LatticeBuilder {
       : mesh_(polygons), options_(options), frame_(make_frame(mesh_)) {
     parameters_.state.assign(frame_.rings.size(), RingState::open);
     parameters_.inset_scale.assign(frame_.rings.size(), 1.0);
-    parameters_.top_scale.assign(mesh_.number_of_vertices(), 1.0);
-    parameters_.bottom_scale.assign(mesh_.number_of_vertices(), 1.0);
+    parameters_.thickness_scale.assign(mesh_.number_of_vertices(), 1.0);
   }
 
   LatticeResult run() {
@@ -79,7 +76,7 @@ class LatticeBuilder {
       ++result.repair_rounds;
       tell("repair round " + std::to_string(result.repair_rounds) + ": " + std::to_string(pairs.size()) +
            " intersecting triangle pairs");
-      if (!repair_collisions(construction, pairs)) break;
+      if (!repair_collisions(construction.owner, pairs)) break;
     }
     add_collision_repairs(result.repairs);
     if (!result.check.printable()) wrap(construction.solid, result);
@@ -94,13 +91,8 @@ class LatticeBuilder {
 
   // 2D check per face before anything is built: a hole that cannot open at the full inset.
   void open_narrow_faces(std::vector<LatticeRepair>& repairs) {
-    std::size_t filled = 0, clamped = 0, curved = 0;
+    std::size_t filled = 0, clamped = 0;
     for (std::size_t r = 0; r < frame_.faces; ++r) {
-      if (!frame_.face_is_flat[r]) {
-        parameters_.state[r] = RingState::filled;
-        ++curved;
-        continue;
-      }
       if (check_face_inset(mesh_, frame_, r, options_.strut_width / 2).fits) continue;
       bool opened = false;
       if (options_.narrow_faces == NarrowFacePolicy::clamp)
@@ -121,10 +113,6 @@ class LatticeBuilder {
       repairs.push_back({"filled_narrow_faces", filled,
                          "the strut width leaves no hole in these faces (bow tie waist or edges shorter than the "
                          "strut width): the struts merge into a plate there"});
-    if (curved > 0)
-      repairs.push_back({"filled_curved_faces", curved,
-                         "these faces turn more than 60 degrees away from their mean plane (a gap band around a "
-                         "tube, a face across a sharp fold): no hole can be inset in them, so they are closed"});
     if (clamped > 0) {
       const double narrowest = *std::min_element(parameters_.inset_scale.begin(), parameters_.inset_scale.end());
       repairs.push_back({"clamped_narrow_faces", clamped,
@@ -133,41 +121,30 @@ class LatticeBuilder {
     }
   }
 
-  // Escalates what made each colliding triangle: the band or wall of an open face closes the
-  // face (an open border loop turns flush); a cap or a flush wall thins its side (top, bottom,
-  // or both for walls) at the triangle's nodes. False when nothing could change any more.
-  bool repair_collisions(const Construction& construction, const std::vector<std::pair<Face, Face>>& pairs) {
-    std::set<std::uint32_t> closing;
-    std::set<std::pair<Vertex, bool>> thinning;  // (node, top side?)
-    for (const auto& [f, g] : pairs)
-      for (Face t : {f, g}) {
-        const TriangleOwner& owner = construction.owner[t];
-        if (parameters_.state[owner.ring] == RingState::open) {
-          closing.insert(owner.ring);
-          continue;
-        }
-        const bool top = owner.part != Part::bottom_band && owner.part != Part::bottom_cap;
-        const bool bottom = owner.part != Part::top_band && owner.part != Part::top_cap;
-        for (Vertex corner : CGAL::vertices_around_face(construction.solid.halfedge(t), construction.solid)) {
-          const Vertex v = construction.source[corner];
-          if (v == Vertex()) continue;
-          if (top) thinning.insert({v, true});
-          if (bottom) thinning.insert({v, false});
-        }
-      }
-    bool changed = false;
-    for (std::uint32_t r : closing) {
-      const bool border = frame_.rings[r].is_border;
-      parameters_.state[r] = border ? RingState::flush : RingState::filled;
-      ++(border ? flushed_borders_ : filled_colliding_);
-      changed = true;
+  // Escalates every ring that owns a colliding triangle: open face -> filled, open border
+  // loop -> flush, otherwise its nodes are thinned. False when nothing could change.
+  bool repair_collisions(const std::vector<TriangleOwner>& owner, const std::vector<std::pair<Face, Face>>& pairs) {
+    std::set<std::uint32_t> rings;
+    for (const auto& [f, g] : pairs) {
+      rings.insert(owner[f].ring);
+      rings.insert(owner[g].ring);
     }
-    for (const auto& [v, top] : thinning) {
-      double& scale = (top ? parameters_.top_scale : parameters_.bottom_scale)[v];
-      if (scale / 2 < min_side_scale) continue;
-      scale /= 2;
-      thinned_.insert(v);
-      changed = true;
+    bool changed = false;
+    for (std::uint32_t r : rings) {
+      RingState& state = parameters_.state[r];
+      if (state == RingState::open) {
+        state = frame_.rings[r].is_border ? RingState::flush : RingState::filled;
+        ++(frame_.rings[r].is_border ? flushed_borders_ : filled_colliding_);
+        changed = true;
+        continue;
+      }
+      for (Halfedge h : frame_.rings[r].halfedges) {
+        double& scale = parameters_.thickness_scale[mesh_.source(h)];
+        if (scale / 2 < min_thickness_scale) continue;
+        scale /= 2;
+        thinned_.insert(mesh_.source(h));
+        changed = true;
+      }
     }
     return changed;
   }
@@ -182,17 +159,11 @@ class LatticeBuilder {
                          "their outward half-struts intersected the lattice: border struts there are half as wide"});
     if (!thinned_.empty()) {
       double thinnest = 1;
-      std::size_t top = 0, bottom = 0;
-      for (Vertex v : thinned_) {
-        thinnest = std::min({thinnest, parameters_.top_scale[v], parameters_.bottom_scale[v]});
-        top += parameters_.top_scale[v] < 1;
-        bottom += parameters_.bottom_scale[v] < 1;
-      }
+      for (Vertex v : thinned_) thinnest = std::min(thinnest, parameters_.thickness_scale[v]);
       repairs.push_back({"thinned_vertices", thinned_.size(),
-                         "warning: an offset surface folded there (concave side of a crease, high curvature or "
-                         "a thin part): that side's offset was reduced, down to " +
-                             format_fraction(thinnest) + " of strut_thickness/2 (top side at " +
-                             std::to_string(top) + " nodes, bottom side at " + std::to_string(bottom) + ")"});
+                         "warning: the offset surfaces crossed there (high curvature or thin part): strut "
+                         "thickness reduced to " +
+                             format_fraction(thinnest) + " of strut_thickness at these nodes"});
     }
   }
 

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -143,16 +142,39 @@ bool band_is_embedded(const FaceInset2D& face) {
   return true;
 }
 
-// Triangulates a polygon (a face, possibly curved or folded) with the least total 3D area
-// (dynamic programming over chords, O(k^3)), every triangle facing the way its corners' normals
-// do: `faces_up(i, m, j)`. For a planar face tested in its plane this is exactly a valid
-// triangulation (the triangles' windings add up to the polygon's, so positive ones tile it);
-// on curved or folded faces least area follows the surface instead of cutting under it, so
-// the caps offset above and below do not meet. Returns false when no such triangulation exists.
-bool triangulate_least_area(const std::vector<Point>& points,
-                            const std::function<bool(std::size_t, std::size_t, std::size_t)>& faces_up,
+bool left_or_on(const Point2& a, const Point2& b, const Point2& c) {
+  return CGAL::orientation(a, b, c) != CGAL::RIGHT_TURN;
+}
+
+// Is chord (i, j) of the simple counter-clockwise polygon inside it and free of its edges?
+// (the cone test of O'Rourke, Computational Geometry in C, §1.6, with exact predicates)
+bool is_diagonal(const std::vector<Point2>& polygon, std::size_t i, std::size_t j) {
+  const std::size_t k = polygon.size();
+  const Point2 &pi = polygon[i], &pj = polygon[j];
+  const Point2 &prev = polygon[(i + k - 1) % k], &next = polygon[(i + 1) % k];
+  const bool in_cone = left_or_on(prev, pi, next) ? left_turn(pi, pj, prev) && left_turn(pj, pi, next)
+                                                  : !(left_or_on(pi, pj, next) && left_or_on(pj, pi, prev));
+  if (!in_cone) return false;
+  const Segment2 chord(pi, pj);
+  for (std::size_t e = 0; e < k; ++e) {
+    const std::size_t f = (e + 1) % k;
+    if (e == i || e == j || f == i || f == j) continue;
+    if (CGAL::do_intersect(chord, Segment2(polygon[e], polygon[f]))) return false;
+  }
+  return true;
+}
+
+// Triangulates a simple counter-clockwise polygon (2D picture of a possibly curved face) with
+// the least total 3D area (dynamic programming, O(k^3)): on curved or folded faces this follows
+// the surface instead of cutting under it, so the caps offset above and below do not meet.
+// Returns false when the projection admits no triangulation (it is not simple).
+bool triangulate_least_area(const std::vector<Point2>& polygon, const std::vector<Point>& points,
                             std::vector<std::array<std::size_t, 3>>& triangles) {
-  const std::size_t k = points.size();
+  const std::size_t k = polygon.size();
+  std::vector<char> chord_ok(k * k, 0);
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j)
+      chord_ok[i * k + j] = (j == i + 1 || (i == 0 && j == k - 1)) ? 1 : is_diagonal(polygon, i, j);
   constexpr double none = std::numeric_limits<double>::infinity();
   std::vector<double> cost(k * k, none);
   std::vector<std::size_t> apex(k * k, 0);
@@ -160,8 +182,10 @@ bool triangulate_least_area(const std::vector<Point>& points,
   for (std::size_t span = 2; span < k; ++span)
     for (std::size_t i = 0; i + span < k; ++i) {
       const std::size_t j = i + span;
+      if (!chord_ok[i * k + j]) continue;
       for (std::size_t m = i + 1; m < j; ++m) {
-        if (cost[i * k + m] == none || cost[m * k + j] == none || !faces_up(i, m, j)) continue;
+        if (cost[i * k + m] == none || cost[m * k + j] == none || !left_turn(polygon[i], polygon[m], polygon[j]))
+          continue;
         const double area = std::sqrt(CGAL::cross_product(points[m] - points[i], points[j] - points[i]).squared_length());
         const double total = cost[i * k + m] + cost[m * k + j] + area;
         if (total < cost[i * k + j]) {
@@ -188,10 +212,7 @@ bool triangulate_least_area(const std::vector<Point>& points,
 class SolidBuilder {
  public:
   explicit SolidBuilder(Construction& out) : out_(out) {}
-  Vertex add_point(const Point& p, Vertex source) {
-    out_.source.push_back(source);
-    return out_.solid.add_vertex(p);
-  }
+  Vertex add_point(const Point& p) { return out_.solid.add_vertex(p); }
   void triangle(Vertex a, Vertex b, Vertex c, TriangleOwner owner) {
     if (out_.solid.add_face(a, b, c) == Mesh::null_face())
       throw TopologyError("lattice: internal error: the construction is not 2-manifold at ring " +
@@ -229,52 +250,15 @@ Frame make_frame(const Mesh& mesh) {
   Frame frame;
   frame.faces = mesh.number_of_faces();
   frame.face_normal.resize(frame.faces);
-  frame.face_is_flat.assign(frame.faces, true);
-  frame.curved_face_triangles.resize(frame.faces);
-  const std::size_t n = mesh.number_of_vertices();
-  // Per vertex: (corner angle, unit normal) of every facet around it: a flat face, or a
-  // triangle of a curved face.
-  std::vector<std::vector<std::pair<double, Vector>>> facets(n);
-  const auto add_corner = [&](Vertex v, const Point& prev, const Point& next, const Vector& normal) {
-    const Vector a = prev - mesh.point(v), c = next - mesh.point(v);
-    facets[v].emplace_back(std::atan2(std::sqrt(CGAL::cross_product(a, c).squared_length()), a * c), normal);
-  };
   for (Face f : mesh.faces()) {
     Ring ring;
-    std::vector<Point> points;
-    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-      ring.halfedges.push_back(h);
-      points.push_back(mesh.point(mesh.source(h)));
-    }
-    const std::size_t k = points.size();
+    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) ring.halfedges.push_back(h);
     // Newell's normal: well defined for non-planar and non-convex polygons.
-    Vector newell(0, 0, 0);
-    for (std::size_t i = 0; i < k; ++i)
-      newell = newell + CGAL::cross_product(points[i] - points[0], points[(i + 1) % k] - points[0]);
-    frame.face_normal[f] = unit(newell);
-    std::vector<std::array<std::size_t, 3>> triangles;
-    const bool triangulated = triangulate_least_area(
-        points,
-        [&](std::size_t a, std::size_t b, std::size_t c) {
-          return CGAL::cross_product(points[b] - points[a], points[c] - points[a]).squared_length() > 0;
-        },
-        triangles);
-    double area = 0;
-    for (const auto& t : triangles)
-      area += std::sqrt(CGAL::cross_product(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]).squared_length());
-    constexpr double min_flat_ratio = 0.87;  // cos 30 deg
-    frame.face_is_flat[f] = !triangulated || std::sqrt(newell.squared_length()) >= min_flat_ratio * area;
-    if (frame.face_is_flat[f]) {
-      for (std::size_t i = 0; i < k; ++i)
-        add_corner(mesh.source(ring.halfedges[i]), points[(i + k - 1) % k], points[(i + 1) % k], frame.face_normal[f]);
-    } else {
-      for (const auto& t : triangles) {
-        const Vector normal = unit(CGAL::cross_product(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]));
-        for (int c = 0; c < 3; ++c)
-          add_corner(mesh.source(ring.halfedges[t[c]]), points[t[(c + 2) % 3]], points[t[(c + 1) % 3]], normal);
-      }
-      frame.curved_face_triangles[f] = std::move(triangles);
-    }
+    const Point& o = corner_point(mesh, ring.halfedges[0]);
+    Vector area(0, 0, 0);
+    for (Halfedge h : ring.halfedges)
+      area = area + CGAL::cross_product(mesh.point(mesh.source(h)) - o, mesh.point(mesh.target(h)) - o);
+    frame.face_normal[f] = unit(area);
     frame.rings.push_back(std::move(ring));
   }
   std::vector<bool> seen(mesh.number_of_halfedges(), false);
@@ -290,29 +274,36 @@ Frame make_frame(const Mesh& mesh) {
   }
 
   // Vertex normals weighted by corner angle; the mitre factor stretches the offset so that it
-  // stays strut_thickness/2 away from each facet's plane on average (Blender's "even thickness").
+  // stays strut_thickness/2 away from each face plane on average (Blender's "even thickness").
+  const std::size_t n = mesh.number_of_vertices();
+  std::vector<double> angle_sum(n, 0.0);
+  std::vector<std::vector<std::pair<double, Face>>> corners(n);
   frame.vertex_normal.assign(n, Vector(0, 0, 0));
+  for (Face f : mesh.faces())
+    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      const Vertex v = mesh.target(h);
+      const Vector a = mesh.point(mesh.source(h)) - mesh.point(v);
+      const Vector c = mesh.point(mesh.target(mesh.next(h))) - mesh.point(v);
+      const double angle = std::atan2(std::sqrt(CGAL::cross_product(a, c).squared_length()), a * c);
+      frame.vertex_normal[v] = frame.vertex_normal[v] + frame.face_normal[f] * angle;
+      corners[v].emplace_back(angle, f);
+      angle_sum[v] += angle;
+    }
   frame.mitre.assign(n, 1.0);
   for (Vertex v : mesh.vertices()) {
-    if (facets[v].empty()) continue;
-    Vector sum(0, 0, 0);
-    double angle_sum = 0;
-    for (const auto& [angle, normal] : facets[v]) {
-      sum = sum + normal * angle;
-      angle_sum += angle;
-    }
-    const Vector normal = sum.squared_length() > 0 ? unit(sum) : facets[v].front().second;
+    if (corners[v].empty()) continue;
+    Vector normal = unit(frame.vertex_normal[v]);
+    if (normal.squared_length() == 0) normal = frame.face_normal[corners[v].front().second];
     frame.vertex_normal[v] = normal;
     double cosine = 0;
-    for (const auto& [angle, facet_normal] : facets[v]) cosine += angle * (normal * facet_normal);
-    cosine = angle_sum > 0 ? cosine / angle_sum : 1.0;
+    for (const auto& [angle, f] : corners[v]) cosine += angle * (normal * frame.face_normal[f]);
+    cosine = angle_sum[v] > 0 ? cosine / angle_sum[v] : 1.0;
     frame.mitre[v] = cosine > 1.0 / max_mitre ? std::max(1.0, 1.0 / cosine) : max_mitre;
   }
   return frame;
 }
 
 InsetCheck check_face_inset(const Mesh& mesh, const Frame& frame, std::size_t r, double inset) {
-  if (!frame.face_is_flat[r]) return {false, {}};
   FaceInset2D face = face_inset_2d(mesh, frame, r, inset);
   return {band_is_embedded(face), std::move(face.diagonal_from_outer)};
 }
@@ -325,14 +316,11 @@ Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& p
   out.solid.reserve(static_cast<Mesh::size_type>(10 * n), static_cast<Mesh::size_type>(30 * n),
                     static_cast<Mesh::size_type>(20 * n));
 
-  // Offsets of each input vertex's points above (top) and below (bottom) the surface.
-  std::vector<Vector> up(n), down(n);
+  std::vector<Vector> offset(n);
   std::vector<TopBottom> node(n);
   for (Vertex v : mesh.vertices()) {
-    const Vector half = frame.vertex_normal[v] * (strut_thickness / 2 * frame.mitre[v]);
-    up[v] = half * parameters.top_scale[v];
-    down[v] = -half * parameters.bottom_scale[v];
-    node[v] = {builder.add_point(mesh.point(v) + up[v], v), builder.add_point(mesh.point(v) + down[v], v)};
+    offset[v] = frame.vertex_normal[v] * (strut_thickness / 2 * frame.mitre[v] * parameters.thickness_scale[v]);
+    node[v] = {builder.add_point(mesh.point(v) + offset[v]), builder.add_point(mesh.point(v) - offset[v])};
   }
 
   for (std::size_t r = 0; r < frame.rings.size(); ++r) {
@@ -344,34 +332,30 @@ Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& p
     };
 
     if (parameters.state[r] == RingState::filled) {
-      std::vector<Point> points;
-      for (std::size_t i = 0; i < k; ++i) points.push_back(mesh.point(corner_vertex(i)));
-      const PlaneFrame plane(points[0], frame.face_normal[r]);
+      const PlaneFrame plane(corner_point(mesh, ring.halfedges[0]), frame.face_normal[r]);
       std::vector<Point2> polygon;
-      for (const Point& p : points) polygon.push_back(plane.project(p));
-      // Flat faces: least area among the triangulations valid in the face plane (exact
-      // orientations); curved faces: their least-area triangulation from make_frame.
-      const auto faces_up = [&](std::size_t a, std::size_t b, std::size_t c) {
-        return left_turn(polygon[a], polygon[b], polygon[c]);
-      };
-      std::vector<std::array<std::size_t, 3>> triangles = frame.curved_face_triangles[r];
-      if (!triangles.empty() || triangulate_least_area(points, faces_up, triangles)) {
+      std::vector<Point> points;
+      for (std::size_t i = 0; i < k; ++i) {
+        points.push_back(mesh.point(corner_vertex(i)));
+        polygon.push_back(plane.project(points.back()));
+      }
+      std::vector<std::array<std::size_t, 3>> triangles;
+      if (triangulate_least_area(polygon, points, triangles)) {
         for (const auto& t : triangles) {
           const Vertex a = corner_vertex(t[0]), b = corner_vertex(t[1]), c = corner_vertex(t[2]);
           builder.triangle(node[a].top, node[b].top, node[c].top, owner(t[0], Part::top_cap));
           builder.triangle(node[c].bottom, node[b].bottom, node[a].bottom, owner(t[0], Part::bottom_cap));
         }
       } else {
-        // No triangulation faces up everywhere: a fan around the centroid (the exact check judges it).
+        // Not simple in projection: a fan around the centroid (the exact check judges it).
         Point centroid = CGAL::ORIGIN;
-        Vector mean_up(0, 0, 0), mean_down(0, 0, 0);
+        Vector mean_offset(0, 0, 0);
         for (std::size_t i = 0; i < k; ++i) {
-          centroid = centroid + (points[i] - CGAL::ORIGIN) / static_cast<double>(k);
-          mean_up = mean_up + up[corner_vertex(i)] / static_cast<double>(k);
-          mean_down = mean_down + down[corner_vertex(i)] / static_cast<double>(k);
+          centroid = centroid + (mesh.point(corner_vertex(i)) - CGAL::ORIGIN) / static_cast<double>(k);
+          mean_offset = mean_offset + offset[corner_vertex(i)] / static_cast<double>(k);
         }
-        const TopBottom hub{builder.add_point(centroid + mean_up, Vertex()),
-                            builder.add_point(centroid + mean_down, Vertex())};
+        const Vector lift = frame.face_normal[r] * std::sqrt(mean_offset.squared_length());
+        const TopBottom hub{builder.add_point(centroid + lift), builder.add_point(centroid - lift)};
         for (std::size_t i = 0; i < k; ++i) {
           const Vertex a = corner_vertex(i), b = corner_vertex(i + 1);
           builder.triangle(node[a].top, node[b].top, hub.top, owner(i, Part::top_cap));
@@ -392,7 +376,7 @@ Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& p
         continue;
       }
       const Point q = mesh.point(v) + ring_corner_offset(mesh, frame, r, i, inset);
-      ring_point[i] = {builder.add_point(q + up[v], v), builder.add_point(q + down[v], v)};
+      ring_point[i] = {builder.add_point(q + offset[v]), builder.add_point(q - offset[v])};
     }
     if (open) {
       std::vector<bool> split_from_outer;

@@ -7,7 +7,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <array>
 #include <vector>
 
 namespace auxmesh::lattice_detail {
@@ -29,9 +28,7 @@ enum class RingState : std::uint8_t {
 struct Parameters {
   std::vector<RingState> state;         // by ring
   std::vector<double> inset_scale;      // by ring: hole inset = scale * strut_width / 2
-  // By vertex, for each side: offset = scale * mitre * strut_thickness / 2. A side is thinned
-  // alone where its offset surface folds (the concave side of a crease or thin part).
-  std::vector<double> top_scale, bottom_scale;
+  std::vector<double> thickness_scale;  // by vertex: offset = scale * mitre * strut_thickness / 2
 };
 
 enum class Part : std::uint8_t { top_band, bottom_band, wall, top_cap, bottom_cap };
@@ -49,11 +46,6 @@ struct Frame {
   std::vector<Vector> vertex_normal;
   std::vector<double> mitre;       // keeps the offset surfaces strut_thickness/2 from the faces
   std::vector<Vector> face_normal;
-  // A face is flat when its projection on its mean plane keeps >= cos 30 deg of its area.
-  // Curved faces (a gap band around a tube, a face across a sharp fold) keep their least-area
-  // triangulation: it gives their normals and, since no hole can be inset in them, their caps.
-  std::vector<bool> face_is_flat;
-  std::vector<std::vector<std::array<std::size_t, 3>>> curved_face_triangles;  // corner indices
 };
 
 // Precondition: polygons is valid with no removed elements.
@@ -71,7 +63,6 @@ InsetCheck check_face_inset(const Mesh& polygons, const Frame& frame, std::size_
 struct Construction {
   Mesh solid;
   std::vector<TriangleOwner> owner;  // by face index of solid
-  std::vector<Vertex> source;        // by vertex index of solid: its input vertex (null for hubs)
 };
 
 Construction construct(const Mesh& polygons, const Frame& frame, const Parameters& parameters,
