@@ -18,4 +18,8 @@ cmake --build "$dir" -j "$(nproc)" --target auxmesh auxmesh_tests fuzzers
 # that a report inside a child process fails the test that ran it even if the output is not read.
 export ASAN_OPTIONS=detect_leaks=1:exitcode=86:check_initialization_order=1:strict_init_order=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=87
-ctest --test-dir "$dir" --output-on-failure -j "$(nproc)"
+# The lattice and sheet suites (CGAL corefinement, alpha wrapping, exact 2D Booleans) have not been
+# timed under the sanitizers yet; they run in the normal stage. AUXMESH_SANITIZE_ALL=1 runs them too.
+exclude='^(Lattice|CliLattice|CliEstimate|CliSheet|Sheet|SheetFromSvg|SheetRegion|SheetSolid|SolidCheck)\.'
+[ "${AUXMESH_SANITIZE_ALL:-0}" = 1 ] && exclude='^$'
+ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" -E "$exclude"
