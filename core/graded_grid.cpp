@@ -218,6 +218,7 @@ class GridBuilder {
 GradedGrid make_graded_grid(const std::vector<Point2>& cover, const GradedGridOptions& options) {
   require_positive(options.cell_mm, "--cell");
   require_positive(options.aspect, "--aspect");
+  if (!std::isfinite(options.angle_deg)) throw InvalidInputError("--angle must be a finite number of degrees");  // NaN crashed
   if (options.cell_end_mm != 0) require_positive(options.cell_end_mm, "--cell-end");
   if (cover.empty()) throw InvalidInputError("sheet: the outline has no points");
   return GridBuilder(cover, options).build();
