@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -98,11 +99,18 @@ void run_sheet(SheetArguments& arguments) {
   auto start = std::chrono::steady_clock::now();
   // 3MF: not yet (io/write_3mf is the lattice command's); the lead adds it to this list.
   check_output_path(arguments.outline, arguments.output, {".stl", ".obj", ".off", ".ply", ".svg"});
-  if (!arguments.report.empty()) check_output_folder(arguments.report);
+  // Like the output: --report IN.svg would overwrite the outline.
+  if (!arguments.report.empty()) check_output_path(arguments.outline, arguments.report, {".json"});
   arguments.sheet.grade = grading_from_string(arguments.grade);
   arguments.sheet.border_mm = arguments.border_mm;
   PolygonWithHoles outline = read_outline(arguments);
   SheetResult sheet = make_sheet(outline, arguments.sheet);
+  if (sheet.bow_ties + sheet.internal_bow_ties == 0) {  // a plate with a few cut holes: not what was asked for
+    char text[160];
+    std::snprintf(text, sizeof text, "--cell %g mm, --aspect %g: no complete bow tie fits in the outline; use smaller cells",
+                  arguments.sheet.cell_mm, arguments.sheet.aspect);
+    throw InvalidInputError(text);
+  }
   SolidCheck check = check_solid(sheet.solid);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!arguments.report.empty()) write_report(arguments.report, report_of(sheet, check, arguments, seconds));
