@@ -35,7 +35,10 @@ struct EstimateCommand {
 
   void run() {
     options.use_slicer = !no_slicer;
-    if (!report.empty()) check_output_folder(report);
+    if (!report.empty()) {  // like an output: --report MESH would overwrite the mesh
+      check_output_path(mesh, report, {".json"});
+      if (!compare.empty()) check_output_path(compare, report, {".json"});
+    }
     MeshCheckOptions any_polygons;
     any_polygons.require_quads = false;
     const PrintEstimate a = estimate_print(load_mesh(mesh, any_polygons), options);
