@@ -5,6 +5,7 @@
 #include "io/write_mesh.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -33,6 +34,13 @@ PrintEstimate estimate_print(const Mesh& mesh, const PrintEstimateOptions& optio
     throw InvalidInputError("--filament-diameter must be a positive number of mm");
   if (!(options.density > 0) || !std::isfinite(options.density))
     throw InvalidInputError("--density must be a positive number of g/cm^3");
+  // A layer thicker than the nozzle is wide cannot be printed (the slicer refuses it anyway).
+  if (!(options.layer_height > 0) || !(options.layer_height <= options.nozzle_diameter)) {
+    char text[96];
+    std::snprintf(text, sizeof text, "--layer-height must be a positive number of mm, at most the nozzle's %g mm",
+                  options.nozzle_diameter);
+    throw InvalidInputError(text);
+  }
   PrintEstimate estimate;
   estimate.closed = CGAL::is_closed(mesh);
   // Volume from the divergence theorem over a fan triangulation: sum of signed tetrahedra.
