@@ -138,7 +138,9 @@ TEST(FuzzCorpus, every_seed_and_former_failure_passes_the_fuzz_checks) {
       {"read_off", [](std::string_view bytes) { return check_reading(io_internal::read_off, bytes); }},
       {"read_ply", [](std::string_view bytes) { return check_reading(io_internal::read_ply, bytes); }},
       {"read_stl", [](std::string_view bytes) { return check_reading(io_internal::read_stl, bytes); }},
+      {"read_svg", fuzzing::check_svg_outline},
       {"extract", fuzzing::check_extraction},
+      {"lattice", fuzzing::check_lattice},
   };
   std::map<std::string, std::size_t> files_per_target;
   for (const auto& [target, file] : robustness::fuzz_corpus()) {

@@ -25,13 +25,13 @@ add_compile_options(-fsanitize=fuzzer-no-link -gline-tables-only)
 enable_testing()
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. auxmesh EXCLUDE_FROM_ALL)
 
-# target: longest input libFuzzer makes; the extraction decodes at most ~160 bytes.
-set(AUXMESH_FUZZ_TARGETS read_obj read_off read_ply read_stl extract)
-set(max_len_read_obj 4096)
-set(max_len_read_off 4096)
-set(max_len_read_ply 4096)
-set(max_len_read_stl 4096)
+# Per target: the longest input libFuzzer makes (the mesh decoder reads at most ~165 bytes).
+set(AUXMESH_FUZZ_TARGETS read_obj read_off read_ply read_stl read_svg extract lattice)
+foreach(reader read_obj read_off read_ply read_stl read_svg)
+  set(max_len_${reader} 4096)
+endforeach()
 set(max_len_extract 256)
+set(max_len_lattice 256)
 
 # The project's settings apply in its own folder only: the targets here repeat them.
 set(CMAKE_CXX_STANDARD 20)

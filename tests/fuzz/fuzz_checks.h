@@ -5,9 +5,12 @@
 
 #include "core/errors.h"
 #include "core/extract_bow_ties.h"
+#include "core/lattice.h"
 #include "core/mesh_check.h"
 #include "core/mesh_topology.h"
+#include "core/solid_check.h"
 #include "io/read_formats.h"
+#include "io/read_svg_outline.h"
 
 #include <CGAL/boost/graph/helpers.h>
 
@@ -16,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -96,31 +100,34 @@ class QuadMeshDecoder {
     return options;
   }
 
- private:
+  // The next byte (0 when none is left), for what a target decodes after the options.
   std::uint8_t next() { return position_ < bytes_.size() ? static_cast<std::uint8_t>(bytes_[position_++]) : 0; }
 
+ private:
   std::string_view bytes_;
   std::size_t position_ = 0;
 };
+
+// The decoded mesh's bow tie mesh, or nothing when the check refuses the mesh (holes left a
+// non-manifold vertex) or the extraction refuses the options (a pair face that is not a
+// neighbour): neither is a failure.
+inline std::optional<ExtractResult> decoded_extraction(QuadMeshDecoder& decoder, Mesh& quads) {
+  try {
+    quads = build_checked_mesh(decoder.soup(), "fuzz", {.allow_non_quads = true});
+    return extract_bow_ties(quads, decoder.options(quads.number_of_faces()));
+  } catch (const InvalidInputError&) {
+    return std::nullopt;
+  }
+}
 
 // Extraction on the decoded mesh (when the check accepts it) must keep the surface's topology
 // and give a valid polygon mesh whose faces all carry a kind.
 inline std::string check_extraction(std::string_view bytes) {
   QuadMeshDecoder decoder(bytes);
-  const PolygonSoup soup = decoder.soup();
   Mesh quads;
-  try {
-    quads = build_checked_mesh(soup, "fuzz", {.allow_non_quads = true});
-  } catch (const InvalidInputError&) {
-    return {};  // holes left a non-manifold vertex, or nothing: not the extraction's business
-  }
-  const ExtractOptions options = decoder.options(quads.number_of_faces());
-  ExtractResult result;
-  try {
-    result = extract_bow_ties(quads, options);
-  } catch (const InvalidInputError&) {
-    return {};  // a --pair-face that is not a neighbour of --start-face
-  }
+  const std::optional<ExtractResult> extracted = decoded_extraction(decoder, quads);
+  if (!extracted) return {};
+  const ExtractResult& result = *extracted;
   const Mesh& bow_ties = result.bow_tie_mesh;
   if (!CGAL::is_valid_polygon_mesh(bow_ties)) return "the bow tie mesh is not a valid polygon mesh";
   const TopologyStats before = topology_stats(quads), after = topology_stats(bow_ties);
@@ -134,6 +141,40 @@ inline std::string check_extraction(std::string_view bytes) {
     return "the face kinds do not add up to the faces of the bow tie mesh";
   if (!bow_ties.property_map<Face, FaceKind>(prop::face_kind).second)
     return "the bow tie mesh has no face kinds";
+  return {};
+}
+
+// The lattice of the decoded mesh's bow tie mesh, with strut sizes from the bytes (0.02 to 0.5
+// of a quad): build_lattice may refuse (TopologyError: no valid solid), but what it returns
+// must pass the exact solid check again. Without the alpha-wrap last resort: CGAL's wrap of
+// thin struts takes from seconds to minutes, which would make each input a timeout.
+inline std::string check_lattice(std::string_view bytes) {
+  QuadMeshDecoder decoder(bytes);
+  Mesh quads;
+  const std::optional<ExtractResult> extracted = decoded_extraction(decoder, quads);
+  if (!extracted) return {};
+  LatticeOptions options;
+  options.strut_width = 0.02 + decoder.next() / 255.0 * 0.48;
+  options.strut_thickness = 0.02 + decoder.next() / 255.0 * 0.48;
+  options.narrow_faces = decoder.next() % 2 ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
+  options.allow_wrap = false;
+  LatticeResult result;
+  try {
+    result = build_lattice(extracted->bow_tie_mesh, options);
+  } catch (const TopologyError&) {
+    return {};
+  }
+  if (!result.check.printable()) return "build_lattice returned a solid whose own check fails";
+  if (!check_solid(result.solid).printable()) return "the lattice fails the solid check";
+  return {};
+}
+
+// The SVG outline reader on any text: only InvalidInputError may escape.
+inline std::string check_svg_outline(std::string_view bytes) {
+  try {
+    parse_svg_outline(std::string(bytes), "fuzz");
+  } catch (const InvalidInputError&) {
+  }
   return {};
 }
 
