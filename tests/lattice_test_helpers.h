@@ -128,12 +128,14 @@ inline Mesh quad_cube(int n, double size) {
       {Vector(0, 0, 0), Vector(0, 0, 1), Vector(0, 1, 0)},          // x = 0, -x
       {Vector(size, 0, 0), Vector(0, 1, 0), Vector(0, 0, 1)},       // x = size, +x
   }};
-  for (const auto& [o, a, b] : sides)
+  for (const auto& side : sides) {
+    const Vector &o = side[0], &a = side[1], &b = side[2];  // not a structured binding: clang 14 cannot capture one
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const auto corner = [&](int di, int dj) { return CGAL::ORIGIN + o + a * ((i + di) * h) + b * ((j + dj) * h); };
         squares.push_back({corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)});
       }
+  }
   return mesh_from_polygons(squares);
 }
 
