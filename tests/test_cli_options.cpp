@@ -126,6 +126,75 @@ TEST(CliOptions, model_refuses_bad_counts_sizes_names_and_outputs) {
       goblet, ScratchFolder());
 }
 
+TEST(CliOptions, lattice_refuses_bad_strut_sizes_scales_and_outputs) {
+  ScratchFolder folder;
+  const auto in = folder.write("in.obj", mesh_testing::file_bytes(goblet));  // 81 mm tall
+  const std::string lattice = "lattice {in} -o {folder}/out.stl ";
+  expect_refusals(
+      {
+          {lattice + "--strut-width 0", "strut width and thickness must be positive (got 0"},
+          {lattice + "--strut-width -1", "must be positive (got -1"},
+          {lattice + "--strut-thickness nan", "must be positive (got 1.000000 and nan mm)"},
+          {lattice + "--strut-width 100", "--strut-width 100 mm and --strut-thickness 1 mm: a strut as wide as the model"},
+          {lattice + "--strut-thickness 1e9", "a strut as wide as the model (its longest side is 80.875 mm)"},
+          {lattice + "--size 0.5", "a strut as wide as the model (its longest side is 0.5 mm)"},
+          {lattice + "--size 0", "--size must be a positive number of mm"},
+          {lattice + "--size 1e200", "the model would be 1e+200 mm long, more than 1000000 mm"},
+          {lattice + "--scale 1e300", "more than 1000000 mm (check --size or --scale)"},
+          {lattice + "--scale -2", "--scale must be a positive factor"},
+          {lattice + "--size 10 --scale 2", "--size excludes --scale"},
+          {lattice + "--narrow-faces sometimes", "--narrow-faces: sometimes not in {fill,clamp}"},
+          {lattice + "--shared-attraction 0.6", "--shared-attraction must lie strictly between 0 and 1/2"},
+          {lattice + "--report {in}", "unknown output format '.obj' (use .json)"},
+          {"lattice {in} -o {folder}/out.svg", "unknown output format '.svg'"},
+          {"lattice {in} -o {in}", "the output would overwrite the input"},
+          {"lattice {in} -o {folder}/missing/out.3mf", "missing does not exist"},
+      },
+      in, folder);
+}
+
+TEST(CliOptions, sheet_refuses_bad_cells_angles_and_outlines) {
+  ScratchFolder folder;
+  const auto outline = folder.write(
+      "outline.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"60mm\" height=\"40mm\" viewBox=\"0 0 60 40\">"
+                     "<rect x=\"0\" y=\"0\" width=\"60\" height=\"40\"/></svg>\n");
+  const std::string sheet = "sheet -o {folder}/out.stl --width 50 --height 50 ";
+  expect_refusals(
+      {
+          {sheet + "--cell 0", "--cell must be a positive number"},
+          {sheet + "--cell nan", "--cell must be a positive number"},
+          {sheet + "--cell 1e-6", "need 1e+16 quads (at most 4000000)"},
+          {sheet + "--cell 1e9", "--cell 1e+09 mm, --aspect 0.5: no complete bow tie fits in the outline"},
+          {sheet + "--aspect 1e9", "no complete bow tie fits in the outline"},
+          {sheet + "--aspect -1", "--aspect must be a positive number"},
+          {sheet + "--angle nan", "--angle must be a finite number of degrees"},
+          {sheet + "--thickness 0", "--thickness must be a positive length in mm"},
+          {sheet + "--border -1", "--border -1 mm"},
+          {sheet + "--grade sideways", "--grade: unknown grading 'sideways'"},
+          {"sheet -o {folder}/out.stl --width nan --height 50", "--width must be a positive length in mm"},
+          {"sheet -o {folder}/out.stl --outline {folder}/missing.svg", "missing.svg: cannot open"},
+          {"sheet -o {folder}/out.stl --outline {in} --report {in}", "unknown output format '.svg' (use .json)"},
+          {"sheet -o {in} --outline {in}", "the output would overwrite the input"},
+      },
+      outline, folder);
+}
+
+TEST(CliOptions, estimate_refuses_bad_materials_layers_and_reports) {
+  ScratchFolder folder;
+  const auto in = folder.write("in.obj", mesh_testing::file_bytes(goblet));
+  expect_refusals(
+      {
+          {"estimate {in} --no-slicer --density -1", "--density must be a positive number of g/cm^3"},
+          {"estimate {in} --no-slicer --filament-diameter 0", "--filament-diameter must be a positive number of mm"},
+          {"estimate {in} --no-slicer --layer-height 0", "--layer-height must be a positive number of mm"},
+          {"estimate {in} --no-slicer --layer-height 1", "at most the nozzle's 0.4 mm"},
+          {"estimate {in} --no-slicer --report {in}", "unknown output format '.obj' (use .json)"},
+          {"estimate {in} --no-slicer --compare {folder}/missing.stl", "missing.stl: cannot open"},
+      },
+      in, folder);
+  EXPECT_TRUE(mesh_testing::file_bytes(in) == mesh_testing::file_bytes(goblet)) << "the input was changed";
+}
+
 TEST(CliOptions, info_refuses_unknown_formats_and_missing_files) {
   expect_refusals({{"info {folder}/m.xyz", "cannot read '.xyz' files"},
                    {"info {folder}/missing.obj", "missing.obj: cannot open"},
