@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -63,7 +64,8 @@ class Scanner {
       if (pos_ < text_.size() && (text_[pos_] == '-' || text_[pos_] == '+')) ++pos_;
       if (!digits()) pos_ = mark;  // an 'e' that starts no exponent belongs to what follows
     }
-    double value = std::stod(std::string(text_.substr(start, pos_ - start)));
+    // strtod, not stod: stod throws std::out_of_range past 1e308 instead of giving infinity.
+    double value = std::strtod(std::string(text_.substr(start, pos_ - start)).c_str(), nullptr);
     if (!std::isfinite(value)) fail("number out of range");
     return value;
   }
@@ -324,7 +326,7 @@ std::optional<Length> parse_length(const char* text) {
   unit.erase(std::remove_if(unit.begin(), unit.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }),
              unit.end());
   auto found = mm_per_unit.find(unit);
-  if (found == mm_per_unit.end() || !(value > 0)) return std::nullopt;
+  if (found == mm_per_unit.end() || !(value > 0) || !std::isfinite(value)) return std::nullopt;
   return Length{value * found->second, !unit.empty()};
 }
 
