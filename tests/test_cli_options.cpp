@@ -158,6 +158,7 @@ TEST(CliOptions, sheet_refuses_bad_cells_angles_and_outlines) {
   const auto outline = folder.write(
       "outline.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"60mm\" height=\"40mm\" viewBox=\"0 0 60 40\">"
                      "<rect x=\"0\" y=\"0\" width=\"60\" height=\"40\"/></svg>\n");
+  folder.write("huge_number.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M 0 0 L 1e999 0 L 0 10 Z\"/></svg>");
   const std::string sheet = "sheet -o {folder}/out.stl --width 50 --height 50 ";
   expect_refusals(
       {
@@ -173,6 +174,7 @@ TEST(CliOptions, sheet_refuses_bad_cells_angles_and_outlines) {
           {sheet + "--grade sideways", "--grade: unknown grading 'sideways'"},
           {"sheet -o {folder}/out.stl --width nan --height 50", "--width must be a positive length in mm"},
           {"sheet -o {folder}/out.stl --outline {folder}/missing.svg", "missing.svg: cannot open"},
+          {"sheet -o {folder}/out.stl --outline {folder}/huge_number.svg", "number out of range"},
           {"sheet -o {folder}/out.stl --outline {in} --report {in}", "unknown output format '.svg' (use .json)"},
           {"sheet -o {in} --outline {in}", "the output would overwrite the input"},
       },

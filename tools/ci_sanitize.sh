@@ -13,9 +13,5 @@ seconds=${AUXMESH_FUZZ_SECONDS:-30}
 
 CXX=clang++ cmake -S tests/fuzz -B "$dir" -G Ninja -DAUXMESH_FUZZ_SECONDS="$seconds" >/dev/null
 cmake --build "$dir" -j "$(nproc)" --target auxmesh auxmesh_tests fuzzers
-
-# Exit codes no test expects (auxmesh itself exits 1 on bad input, 3 on an internal error), so
-# that a report inside a child process fails the test that ran it even if the output is not read.
-export ASAN_OPTIONS=detect_leaks=1:exitcode=86:check_initialization_order=1:strict_init_order=1
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=87
+# The sanitizers' options are built into the programs (tests/fuzz/sanitizer_defaults.cpp).
 ctest --test-dir "$dir" --output-on-failure -j "$(nproc)"

@@ -20,10 +20,15 @@ set(AUXMESH_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz test of ctest runs"
 # Read by the project's own CMakeLists.txt: sanitizers on, no benchmark.
 set(AUXMESH_SANITIZE ON)
 set(AUXMESH_BENCH OFF)
-# Line tables make sanitizer reports name source lines, at little cost to the build.
-add_compile_options(-fsanitize=fuzzer-no-link -gline-tables-only)
+# Line tables make sanitizer reports name source lines, at little cost to the build; the
+# ignorelist leaves out a false positive in CGAL's own code.
+add_compile_options(-fsanitize=fuzzer-no-link -gline-tables-only
+                    -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_ignorelist.txt)
 enable_testing()
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. auxmesh EXCLUDE_FROM_ALL)
+# The sanitizers' options, built into each program (see sanitizer_defaults.cpp).
+target_sources(auxmesh PRIVATE sanitizer_defaults.cpp)
+target_sources(auxmesh_tests PRIVATE sanitizer_defaults.cpp)
 
 # Per target: the longest input libFuzzer makes (the mesh decoder reads at most ~165 bytes).
 set(AUXMESH_FUZZ_TARGETS read_obj read_off read_ply read_stl read_svg extract lattice)
@@ -39,7 +44,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(sanitizers -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
 
 foreach(name IN LISTS AUXMESH_FUZZ_TARGETS)
-  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  add_executable(fuzz_${name} fuzz_${name}.cpp sanitizer_defaults.cpp)
   target_link_libraries(fuzz_${name} PRIVATE auxmesh_lib)
   target_compile_options(fuzz_${name} PRIVATE ${sanitizers} -Wall -Wextra -Werror)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${sanitizers})
