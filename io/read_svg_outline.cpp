@@ -184,7 +184,9 @@ void PathFlattener::arc_to(double rx, double ry, double angle_deg, bool large, b
   if (!sweep && delta > 0) delta -= 2 * std::numbers::pi;
   double r = std::max(rx, ry);
   double step = tolerance_ < r ? 2 * std::acos(1 - tolerance_ / r) : std::numbers::pi / 2;
-  int n = std::clamp(int(std::ceil(std::abs(delta) / step)), 1, 100000);
+  // Converted only once in range: radii that overflow make delta NaN (then a single chord).
+  const double chords = std::ceil(std::abs(delta) / step);
+  const int n = chords >= 1 ? int(std::min(chords, 100000.0)) : 1;
   for (int i = 1; i < n; ++i) {
     double t = theta0 + delta * i / n;
     double ex = rx * std::cos(t), ey = ry * std::sin(t);
