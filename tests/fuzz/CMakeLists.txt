@@ -20,18 +20,23 @@ set(AUXMESH_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz test of ctest runs"
 # Read by the project's own CMakeLists.txt: sanitizers on, no benchmark.
 set(AUXMESH_SANITIZE ON)
 set(AUXMESH_BENCH OFF)
-# Line tables make sanitizer reports name source lines, at little cost to the build.
-add_compile_options(-fsanitize=fuzzer-no-link -gline-tables-only)
+# Line tables make sanitizer reports name source lines, at little cost to the build; the
+# ignorelist leaves out a false positive in CGAL's own code.
+add_compile_options(-fsanitize=fuzzer-no-link -gline-tables-only
+                    -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_ignorelist.txt)
 enable_testing()
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. auxmesh EXCLUDE_FROM_ALL)
+# The sanitizers' options, built into each program (see sanitizer_defaults.cpp).
+target_sources(auxmesh PRIVATE sanitizer_defaults.cpp)
+target_sources(auxmesh_tests PRIVATE sanitizer_defaults.cpp)
 
-# target: longest input libFuzzer makes; the extraction decodes at most ~160 bytes.
-set(AUXMESH_FUZZ_TARGETS read_obj read_off read_ply read_stl extract)
-set(max_len_read_obj 4096)
-set(max_len_read_off 4096)
-set(max_len_read_ply 4096)
-set(max_len_read_stl 4096)
+# Per target: the longest input libFuzzer makes (the mesh decoder reads at most ~165 bytes).
+set(AUXMESH_FUZZ_TARGETS read_obj read_off read_ply read_stl read_svg extract lattice)
+foreach(reader read_obj read_off read_ply read_stl read_svg)
+  set(max_len_${reader} 4096)
+endforeach()
 set(max_len_extract 256)
+set(max_len_lattice 256)
 
 # The project's settings apply in its own folder only: the targets here repeat them.
 set(CMAKE_CXX_STANDARD 20)
@@ -39,7 +44,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(sanitizers -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
 
 foreach(name IN LISTS AUXMESH_FUZZ_TARGETS)
-  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  add_executable(fuzz_${name} fuzz_${name}.cpp sanitizer_defaults.cpp)
   target_link_libraries(fuzz_${name} PRIVATE auxmesh_lib)
   target_compile_options(fuzz_${name} PRIVATE ${sanitizers} -Wall -Wextra -Werror)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${sanitizers})
