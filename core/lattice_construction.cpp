@@ -252,18 +252,32 @@ Frame make_frame(const Mesh& mesh) {
     for (std::size_t i = 0; i < k; ++i)
       newell = newell + CGAL::cross_product(points[i] - points[0], points[(i + 1) % k] - points[0]);
     frame.face_normal[f] = unit(newell);
+    // Least area with every triangle facing the side of the Newell normal; for faces whose
+    // Newell normal means little (a band around a tube: curved faces), least area alone.
     std::vector<std::array<std::size_t, 3>> triangles;
-    const bool triangulated = triangulate_least_area(
-        points,
-        [&](std::size_t a, std::size_t b, std::size_t c) {
-          return CGAL::cross_product(points[b] - points[a], points[c] - points[a]).squared_length() > 0;
-        },
-        triangles);
-    double area = 0;
-    for (const auto& t : triangles)
-      area += std::sqrt(CGAL::cross_product(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]).squared_length());
-    constexpr double min_flat_ratio = 0.87;  // cos 30 deg
-    frame.face_is_flat[f] = !triangulated || std::sqrt(newell.squared_length()) >= min_flat_ratio * area;
+    const auto twice_area = [&](const std::array<std::size_t, 3>& t) {
+      return std::sqrt(CGAL::cross_product(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]).squared_length());
+    };
+    const auto triangulate = [&](bool facing_newell) {
+      triangles.clear();
+      const bool done = triangulate_least_area(
+          points,
+          [&](std::size_t a, std::size_t b, std::size_t c) {
+            const Vector normal = CGAL::cross_product(points[b] - points[a], points[c] - points[a]);
+            return facing_newell ? normal * newell > 0 : normal.squared_length() > 0;
+          },
+          triangles);
+      double area = 0;
+      for (const auto& t : triangles) area += twice_area(t);
+      return done ? area : 0.0;
+    };
+    const double newell_area = std::sqrt(newell.squared_length());
+    constexpr double min_flat_ratio = 0.5;  // cos 60 degrees
+    double area = triangulate(true);
+    if (area == 0 || newell_area < min_flat_ratio * area) area = triangulate(false);
+    // Flat faces are capped in their plane by construct(); so is a face with no triangulation
+    // at all (degenerate), with its fan.
+    frame.face_is_flat[f] = area == 0 || newell_area >= min_flat_ratio * area;
     if (frame.face_is_flat[f]) {
       for (std::size_t i = 0; i < k; ++i)
         add_corner(mesh.source(ring.halfedges[i]), points[(i + k - 1) % k], points[(i + 1) % k], frame.face_normal[f]);

@@ -49,7 +49,7 @@ struct Frame {
   std::vector<Vector> vertex_normal;
   std::vector<double> mitre;       // keeps the offset surfaces strut_thickness/2 from the faces
   std::vector<Vector> face_normal;
-  // A face is flat when its projection on its mean plane keeps >= cos 30 deg of its area.
+  // A face is flat when its projection on its mean plane keeps >= cos 60 deg of its area.
   // Curved faces (a gap band around a tube, a face across a sharp fold) keep their least-area
   // triangulation: it gives their normals and, since no hole can be inset in them, their caps.
   std::vector<bool> face_is_flat;
