@@ -184,13 +184,23 @@ bool triangulate_least_area(const std::vector<Point>& points,
   return true;
 }
 
+}  // namespace
+
+// STL and 3MF store 32-bit floats: the solid is built, and so checked, in exactly the
+// coordinates those files will hold.
+Point float_point(const Point& p) {
+  return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+}
+
+namespace {
+
 // Adds the solid's triangles and remembers who made each one, for the repair loop.
 class SolidBuilder {
  public:
   explicit SolidBuilder(Construction& out) : out_(out) {}
   Vertex add_point(const Point& p, Vertex source) {
     out_.source.push_back(source);
-    return out_.solid.add_vertex(p);
+    return out_.solid.add_vertex(float_point(p));
   }
   void triangle(Vertex a, Vertex b, Vertex c, TriangleOwner owner) {
     if (out_.solid.add_face(a, b, c) == Mesh::null_face())

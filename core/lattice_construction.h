@@ -77,8 +77,12 @@ struct Construction {
 Construction construct(const Mesh& polygons, const Frame& frame, const Parameters& parameters,
                        double strut_width, double strut_thickness);
 
+// p rounded to 32-bit floats, the precision of STL and 3MF files.
+Point float_point(const Point& p);
+
 // Last resort: CGAL::alpha_wrap_3 around any triangle mesh (self-intersections allowed): a
-// watertight, 2-manifold, intersection-free wrap at distance `offset`, details above `alpha` kept.
+// watertight, 2-manifold, intersection-free wrap at distance `offset`, details above `alpha` kept,
+// in float coordinates.
 Mesh alpha_wrap_solid(const Mesh& triangles, double alpha, double offset);
 
 }  // namespace auxmesh::lattice_detail

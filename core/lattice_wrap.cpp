@@ -8,6 +8,7 @@ namespace auxmesh::lattice_detail {
 Mesh alpha_wrap_solid(const Mesh& triangles, double alpha, double offset) {
   Mesh wrap;
   CGAL::alpha_wrap_3(triangles, alpha, offset, wrap);
+  for (Vertex v : wrap.vertices()) wrap.point(v) = float_point(wrap.point(v));
   return wrap;
 }
 

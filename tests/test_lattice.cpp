@@ -65,7 +65,7 @@ TEST(Lattice, single_square_is_four_mitred_struts) {
   EXPECT_EQ(result.check.components, 1u);
   EXPECT_EQ(result.struts, 4u);
   // Four struts of length `side` (on the edge's centre line), width w, thickness t.
-  EXPECT_NEAR(result.check.volume, 4 * side * w * t, 1e-9);
+  EXPECT_NEAR(result.check.volume, 4 * side * w * t, 1e-6 * 4 * side * w * t);  // float coordinates
 }
 
 TEST(Lattice, flat_grid_volume_is_analytic) {
@@ -74,7 +74,7 @@ TEST(Lattice, flat_grid_volume_is_analytic) {
   const LatticeResult result = build_lattice(test::flat_grid(nx, ny, side), sizes(w, t));
   expect_valid_solid(result.solid);
   const double frame = (nx * side + w) * (ny * side + w) - nx * ny * (side - w) * (side - w);
-  EXPECT_NEAR(result.check.volume, frame * t, 1e-9);
+  EXPECT_NEAR(result.check.volume, frame * t, 1e-6 * frame * t);
   EXPECT_TRUE(result.repairs.empty());
 }
 
@@ -84,7 +84,7 @@ TEST(Lattice, bow_tie_patch_volume_is_analytic) {
   const LatticeResult result = build_lattice(patch, sizes(w, t));
   expect_valid_solid(result.solid);
   EXPECT_TRUE(result.repairs.empty());
-  EXPECT_NEAR(result.check.volume, flat_lattice_volume(patch, w, t), 1e-9);
+  EXPECT_NEAR(result.check.volume, flat_lattice_volume(patch, w, t), 1e-6 * flat_lattice_volume(patch, w, t));
   EXPECT_EQ(result.struts, patch.number_of_edges());
 }
 
@@ -143,7 +143,7 @@ TEST(Lattice, one_solid_per_connected_part) {
   const LatticeResult result = build_lattice(test::mesh_from_polygons(squares), sizes(1, 1));
   expect_valid_solid(result.solid);
   EXPECT_EQ(result.check.components, 2u);
-  EXPECT_NEAR(result.check.volume, 2 * 4 * 10 * 1 * 1, 1e-9);
+  EXPECT_NEAR(result.check.volume, 2 * 4 * 10 * 1 * 1, 1e-6 * 80);
 }
 
 // Two squares whose struts pass through each other: no local repair can separate them.
