@@ -41,6 +41,12 @@ double surface_area(const Mesh& triangles) {
   return area;
 }
 
+// Reports a repair only when it changed something.
+void add_repair(std::vector<LatticeRepair>& repairs, const std::string& action, std::size_t count,
+                const std::string& reason) {
+  if (count > 0) repairs.push_back({action, count, reason});
+}
+
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -117,14 +123,12 @@ class LatticeBuilder {
         ++filled;
       }
     }
-    if (filled > 0)
-      repairs.push_back({"filled_narrow_faces", filled,
+    add_repair(repairs, "filled_narrow_faces", filled,
                          "the strut width leaves no hole in these faces (bow tie waist or edges shorter than the "
-                         "strut width): the struts merge into a plate there"});
-    if (curved > 0)
-      repairs.push_back({"filled_curved_faces", curved,
-                         "these faces turn more than 60 degrees away from their mean plane (a gap band around a "
-                         "tube, a face across a sharp fold): no hole can be inset in them, so they are closed"});
+                         "strut width): the struts merge into a plate there");
+    add_repair(repairs, "filled_curved_faces", curved,
+                         "their projection on their mean plane keeps less than half their area (a gap band around a "
+                         "tube, a face across a sharp fold): no hole can be inset in them, so they are closed");
     if (clamped > 0) {
       const double narrowest = *std::min_element(parameters_.inset_scale.begin(), parameters_.inset_scale.end());
       repairs.push_back({"clamped_narrow_faces", clamped,
@@ -173,13 +177,11 @@ class LatticeBuilder {
   }
 
   void add_collision_repairs(std::vector<LatticeRepair>& repairs) const {
-    if (filled_colliding_ > 0)
-      repairs.push_back({"filled_colliding_faces", filled_colliding_,
+    add_repair(repairs, "filled_colliding_faces", filled_colliding_,
                          "their hole walls or bands intersected other parts of the lattice (sharp fold, short "
-                         "edge or thin part): the faces were closed"});
-    if (flushed_borders_ > 0)
-      repairs.push_back({"flush_border_loops", flushed_borders_,
-                         "their outward half-struts intersected the lattice: border struts there are half as wide"});
+                         "edge or thin part): the faces were closed");
+    add_repair(repairs, "flush_border_loops", flushed_borders_,
+                         "their outward half-struts intersected the lattice: border struts there are half as wide");
     if (!thinned_.empty()) {
       double thinnest = 1;
       std::size_t top = 0, bottom = 0;

@@ -27,5 +27,4 @@ bpy.ops.object.modifier_apply(modifier="wireframe")
 seconds = time.perf_counter() - start
 print(f"blender_wireframe_seconds {seconds:.3f} faces {len(mesh_object.data.polygons)}")
 
-bpy.ops.wm.stl_export(filepath=target, export_selected_objects=True) if hasattr(bpy.ops.wm, "stl_export") \
-    else bpy.ops.export_mesh.stl(filepath=target, use_selection=True)
+bpy.ops.export_mesh.stl(filepath=target, use_selection=True)  # Blender 3.4's STL exporter
