@@ -1,18 +1,16 @@
-// auxmesh lattice IN -o OUT: quad mesh (extracted first) or bow tie / polygon mesh -> printable
+// auxmesh lattice IN -o OUT: quad mesh (extraction first) or any polygon mesh -> printable
 // strut lattice, checked exactly before it is written.
 #include "core/errors.h"
 #include "core/lattice.h"
-#include "io/write_3mf.h"
+#include "io/read_mesh.h"
 #include "io/write_mesh.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 
-#include <CGAL/boost/graph/helpers.h>
-
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -21,170 +19,159 @@
 namespace auxmesh::cli {
 namespace {
 
-bool all_quads(const Mesh& mesh) {
-  return std::all_of(mesh.faces().begin(), mesh.faces().end(), [&](Face f) { return mesh.degree(f) == 4; });
+bool all_quads(const PolygonSoup& soup) {
+  for (const auto& f : soup.faces)
+    if (f.size() != 4) return false;
+  return !soup.faces.empty();
 }
 
 double longest_side(const Mesh& mesh) {
-  const CGAL::Bbox_3 box = CGAL::bbox_3(mesh.points().begin(), mesh.points().end());
-  return std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (Vertex v : mesh.vertices())
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], mesh.point(v)[k]);
+      hi[k] = std::max(hi[k], mesh.point(v)[k]);
+    }
+  return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
 }
 
-// Progress lines on stderr, rewritten in place, only when stderr is a terminal.
-std::function<void(const std::string&)> terminal_progress() {
-  if (!isatty(fileno(stderr))) return {};
-  return [](const std::string& stage) { std::fprintf(stderr, "\r\033[K%s ...", stage.c_str()); };
-}
-
-void end_progress_line() {
-  if (isatty(fileno(stderr))) std::fprintf(stderr, "\r\033[K");
-}
-
-nlohmann::json lattice_report(const LatticeResult& r, const LatticeOptions& options) {
-  nlohmann::json repairs = nlohmann::json::array();
-  for (const LatticeRepair& repair : r.repairs)
-    repairs.push_back({{"action", repair.action}, {"count", repair.count}, {"reason", repair.reason}});
-  return {{"closed", r.check.closed},
-          {"manifold", r.check.manifold},
-          {"self_intersecting", r.check.self_intersecting},
-          {"bounds_volume", r.check.bounds_volume},
-          {"outward_oriented", r.check.outward_oriented},
-          {"components", r.check.components},
-          {"triangles", r.solid.number_of_faces()},
-          {"volume_mm3", r.check.volume},
-          {"strut_width_mm", options.strut_width},
-          {"strut_thickness_mm", options.strut_thickness},
-          {"struts", r.struts},
-          {"repairs", repairs},
-          {"repair_rounds", r.repair_rounds},
-          {"alpha_wrapped", r.wrapped},
-          {"build_seconds", r.build_seconds},
-          {"check_seconds", r.check_seconds}};
-}
-
-// The extraction keys, null when the input was taken as it is.
-nlohmann::json no_extraction_report() {
-  nlohmann::json j;
-  for (const char* key : {"quads", "paired_quads", "internally_paired_quads", "bow_ties", "internal_bow_ties",
-                          "gap_faces", "restarts", "seed"})
-    j[key] = nullptr;
-  return j;
+// Scales `mesh` about the origin so that its longest bounding-box side is `size`, or by `scale`.
+double scale_mesh(Mesh& mesh, std::optional<double> size, std::optional<double> scale) {
+  double factor = scale.value_or(1.0);
+  if (size) {
+    const double longest = longest_side(mesh);
+    if (!(longest > 0)) throw InvalidInputError("--size: the model has no extent to scale");
+    factor = *size / longest;
+  }
+  if (factor != 1.0)
+    for (Vertex v : mesh.vertices()) {
+      const Point& p = mesh.point(v);
+      mesh.point(v) = Point(p.x() * factor, p.y() * factor, p.z() * factor);
+    }
+  return factor;
 }
 
 struct LatticeCommand {
   std::filesystem::path input, output, report;
   ExtractOptions extract;
+  MeshCheckOptions check;
   LatticeOptions lattice;
   std::optional<double> size, scale;
-  std::string narrow_faces = "fill";
-  bool as_is = false, ascii = false, no_wrap = false;
+  bool ascii = false;
+  std::string narrow = "fill";
 
   void run() {
-    const auto start = std::chrono::steady_clock::now();
     check_output_path(input, output, {".stl", ".3mf", ".obj", ".off", ".ply"});
-    if (!report.empty()) check_output_folder(report);
-    lattice.narrow_faces = narrow_faces == "clamp" ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
-    lattice.allow_wrap = !no_wrap;
-    lattice.progress = terminal_progress();
+    if (!report.empty()) check_output_path(input, report, {".json"});
+    if (size && !(*size > 0 && std::isfinite(*size))) throw InvalidInputError("--size must be a positive number of mm");
+    if (scale && !(*scale > 0 && std::isfinite(*scale))) throw InvalidInputError("--scale must be a positive factor");
+    lattice.narrow_faces = narrow == "clamp" ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
+    if (isatty(STDERR_FILENO)) lattice.progress = [](const std::string& stage) { std::cerr << "  ... " << stage << "\n"; };
 
-    MeshCheckOptions any_polygons;
-    any_polygons.require_quads = false;
-    Mesh mesh = load_mesh(input, any_polygons);
-    const double factor = scale_factor(mesh);
-    for (Vertex v : mesh.vertices()) mesh.point(v) = CGAL::ORIGIN + (mesh.point(v) - CGAL::ORIGIN) * factor;
-    const double size_mm = longest_side(mesh);
-
-    nlohmann::json j = no_extraction_report();
-    double extract_seconds = 0;
-    if (all_quads(mesh) && !as_is) {
-      if (lattice.progress) lattice.progress("extracting bow ties from " + std::to_string(mesh.number_of_faces()) + " quads");
-      ExtractResult extracted = extract_bow_ties(mesh, extract);
-      end_progress_line();
-      print_extraction_table(std::cerr, input.string(), extracted);
-      j = extraction_report(extracted);
-      extract_seconds = extracted.seconds;
-      mesh = std::move(extracted.bow_tie_mesh);
+    const PolygonSoup soup = read_polygon_soup(input);
+    const bool quads = all_quads(soup) || check.allow_non_quads;
+    MeshCheckOptions as_polygons = check;
+    as_polygons.require_quads = quads;
+    Mesh mesh = build_checked_mesh(soup, input.string(), as_polygons);
+    const auto start = std::chrono::steady_clock::now();
+    std::optional<ExtractResult> extracted;
+    if (quads) {
+      extracted = extract_bow_ties(mesh, extract);
+      print_extraction_table(std::cerr, input.string(), *extracted);
+      mesh = std::move(extracted->bow_tie_mesh);
+    } else {
+      std::cerr << input.string() << ": not a quad mesh: its " << mesh.number_of_faces()
+                << " faces are taken as they are (every edge a strut)\n";
     }
-
+    const double factor = scale_mesh(mesh, size, scale);
+    check_extent(longest_side(mesh));
     const LatticeResult result = build_lattice(mesh, lattice);
-    end_progress_line();
-    if (!result.check.printable())  // build_lattice guarantees it; never write a broken solid
-      throw TopologyError(input.string() + ": internal error: the lattice failed its exact check");
-    if (lattice.progress) lattice.progress("writing " + output.string());
-    write_solid(result.solid);
-    end_progress_line();
-    print_summary(result, factor);
-
-    j.update(lattice_report(result, lattice));
-    j["scale"] = factor;
-    j["size_mm"] = size_mm;
-    j["extract_seconds"] = extract_seconds;
-    j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!report.empty()) write_report(report, j);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!result.check.printable())
+      throw TopologyError(output.string() + ": the lattice failed its checks; nothing written");
+    WriteOptions write;
+    write.ascii_stl = ascii;
+    write_mesh(result.solid, output, write);
+    print_summary(result, factor, seconds);
+    if (!report.empty()) write_report(report, lattice_report(extracted, result, factor, seconds));
   }
 
-  double scale_factor(const Mesh& mesh) const {
-    if (scale) return *scale;
-    if (!size) return 1.0;
-    const double longest = longest_side(mesh);
-    if (!(longest > 0)) throw InvalidInputError(input.string() + ": the mesh has no extent to scale");
-    return *size / longest;
-  }
-
-  void write_solid(const Mesh& solid) const {
-    std::string ext = output.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (ext == ".3mf") {
-      write_3mf(solid, output);
-      return;
+  // Struts as wide as the whole model leave no lattice, and beyond a kilometre (no printer) the
+  // millimetre offsets of the struts drown in the coordinates' rounding: refused before building.
+  void check_extent(double longest) const {
+    char text[160];
+    if (!(longest <= 1e6)) {
+      std::snprintf(text, sizeof text, "the model would be %g mm long, more than 1000000 mm (check --size or --scale)",
+                    longest);
+      throw InvalidInputError(text);
     }
-    WriteOptions options;
-    options.ascii_stl = ascii;
-    write_mesh(solid, output, options);
+    const double widest = std::max(lattice.strut_width, lattice.strut_thickness);
+    if (widest > 0 && !(widest < longest)) {  // non-positive sizes: build_lattice says so
+      std::snprintf(text, sizeof text, "--strut-width %g mm and --strut-thickness %g mm: a strut as wide as the model "
+                    "(its longest side is %g mm) leaves no lattice", lattice.strut_width, lattice.strut_thickness, longest);
+      throw InvalidInputError(text);
+    }
   }
 
-  void print_summary(const LatticeResult& r, double factor) const {
-    std::fprintf(stderr, "%s\n", output.string().c_str());
-    std::fprintf(stderr, "  struts                   %zu (width %.3g mm, thickness %.3g mm, scale %.6g)\n", r.struts,
-                 lattice.strut_width, lattice.strut_thickness, factor);
-    std::fprintf(stderr, "  solid                    %zu triangles, %zu part%s, volume %.6g mm3\n",
-                 static_cast<std::size_t>(r.solid.number_of_faces()), r.check.components,
-                 r.check.components == 1 ? "" : "s", r.check.volume);
-    std::fprintf(stderr, "  exact check (CGAL PMP)   closed, 2-manifold, no self-intersection, bounds a volume, "
-                         "outward\n");
+  void print_summary(const LatticeResult& r, double factor, double seconds) const {
+    std::fprintf(stderr, "lattice: %zu struts, %zu triangles, %zu part(s), volume %.1f mm3, scale %g\n", r.struts,
+                 std::size_t(r.solid.number_of_faces()), r.check.components, r.check.volume, factor);
+    std::fprintf(stderr, "  checks: closed %s, manifold %s, self-intersecting %s, bounds a volume %s, outward %s\n",
+                 r.check.closed ? "yes" : "NO", r.check.manifold ? "yes" : "NO",
+                 r.check.self_intersecting ? "YES" : "no", r.check.bounds_volume ? "yes" : "NO",
+                 r.check.outward_oriented ? "yes" : "NO");
     for (const LatticeRepair& repair : r.repairs)
-      std::fprintf(stderr, "  repair %-17s %zu: %s\n", repair.action.c_str(), repair.count, repair.reason.c_str());
-    std::fprintf(stderr, "  time                     %.3f s build, %.3f s exact check\n", r.build_seconds,
-                 r.check_seconds);
+      std::fprintf(stderr, "  repair: %s x%zu (%s)\n", repair.action.c_str(), repair.count, repair.reason.c_str());
+    std::fprintf(stderr, "  strut width %g mm, thickness %g mm; %.2f s (build %.2f s, exact check %.2f s)\n",
+                 lattice.strut_width, lattice.strut_thickness, seconds, r.build_seconds, r.check_seconds);
+    std::fprintf(stderr, "wrote %s\n", output.string().c_str());
+  }
+
+  nlohmann::json lattice_report(const std::optional<ExtractResult>& extracted, const LatticeResult& r, double factor,
+                                double seconds) const {
+    // A mesh taken as it is had no extraction: its extraction counts are all zero.
+    nlohmann::json j = extraction_report(extracted.value_or(ExtractResult{}));
+    j["extracted"] = extracted.has_value();
+    j["extract_seconds"] = j["seconds"];
+    nlohmann::json repairs = nlohmann::json::array();
+    for (const LatticeRepair& repair : r.repairs)
+      repairs.push_back({{"action", repair.action}, {"count", repair.count}, {"reason", repair.reason}});
+    j.update({{"closed", r.check.closed},
+              {"manifold", r.check.manifold},
+              {"self_intersecting", r.check.self_intersecting},
+              {"bounds_volume", r.check.bounds_volume},
+              {"outward_oriented", r.check.outward_oriented},
+              {"components", r.check.components},
+              {"triangles", r.solid.number_of_faces()},
+              {"volume_mm3", r.check.volume},
+              {"strut_width_mm", lattice.strut_width},
+              {"strut_thickness_mm", lattice.strut_thickness},
+              {"scale", factor},
+              {"struts", r.struts},
+              {"wrapped", r.wrapped},
+              {"repairs", repairs},
+              {"build_seconds", r.build_seconds},
+              {"check_seconds", r.check_seconds},
+              {"seconds", seconds}});
+    return j;
   }
 };
 
 void add_lattice(CLI::App& app) {
   auto command = std::make_shared<LatticeCommand>();
-  CLI::App* sub = app.add_subcommand("lattice", "quad or bow tie mesh -> printable strut lattice (STL, 3MF, ...)");
-  sub->add_option("input", command->input,
-                  "quad mesh (bow ties are extracted first), bow tie mesh or any polygon mesh")
-      ->required();
-  sub->add_option("-o,--output", command->output, "solid (.stl binary, .3mf, .obj, .off, .ply)")->required();
-  sub->add_option("--report", command->report, "write checks, sizes and repairs as JSON to this file");
-  auto* size = sub->add_option("--size", command->size, "scale the model so that its longest side is this many mm")
-                   ->check(CLI::PositiveNumber);
-  sub->add_option("--scale", command->scale, "scale the model by this factor (default: coordinates are mm)")
-      ->check(CLI::PositiveNumber)
-      ->excludes(size);
-  sub->add_option("--strut-width", command->lattice.strut_width, "strut width in the surface, mm")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  CLI::App* sub = app.add_subcommand("lattice", "quad or bow tie mesh -> printable strut lattice (STL, 3MF, OBJ, OFF, PLY)");
+  sub->add_option("input", command->input, "quad mesh (extracted first), bow tie mesh, or any polygon mesh")->required();
+  sub->add_option("-o,--output", command->output, "solid: .stl (binary), .3mf, .obj, .off, .ply")->required();
+  auto* size = sub->add_option("--size", command->size, "scale so the longest bounding-box side is this many mm");
+  sub->add_option("--scale", command->scale, "scale by this factor (the input is then in mm)")->excludes(size);
+  sub->add_option("--strut-width", command->lattice.strut_width, "strut width in the surface, mm")->capture_default_str();
   sub->add_option("--strut-thickness", command->lattice.strut_thickness, "strut thickness along the normal, mm")
-      ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--narrow-faces", command->narrow_faces,
-                  "faces too narrow for the strut width: fill them, or clamp the struts around them")
-      ->check(CLI::IsMember({"fill", "clamp"}))
-      ->capture_default_str();
-  sub->add_flag("--as-is", command->as_is, "take a quad mesh as it is (no bow tie extraction)");
+  sub->add_option("--narrow-faces", command->narrow, "where a hole cannot open at full strut width: fill or clamp")
+      ->check(CLI::IsMember({"fill", "clamp"}))->capture_default_str();
   sub->add_flag("--ascii", command->ascii, "ASCII STL instead of binary");
-  sub->add_flag("--no-wrap", command->no_wrap, "fail instead of using the alpha-wrap last resort");
+  sub->add_option("--report", command->report, "write the counts and checks as JSON to this file");
+  sub->add_flag("--allow-non-quads", command->check.allow_non_quads, "extract from a quad-dominant mesh (non-quads become gaps)");
   add_extract_options(*sub, command->extract);
   sub->callback([command] { command->run(); });
 }

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The two Quick start commands of the README:
 #   bash tools/dev.sh demo   installs what is missing, builds, and runs the main job on models/goblet.obj
-#   bash tools/dev.sh test   installs what is missing, builds, and runs the whole test suite
+#   bash tools/dev.sh test   installs what is missing, builds, and runs the whole test suite: the
+#                            unit tests, then (tools/ci_sanitize.sh) the same under ASan and UBSan
+#                            with clang and each fuzz target for 30 s
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,6 +27,9 @@ install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
+# Paths relative to the checkout, so that ccache reuses objects across clones in other folders.
+export CCACHE_BASEDIR="$PWD"
+
 build() {  # build DIR [cmake options...]
   local dir=$1; shift
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
@@ -37,12 +42,16 @@ case "${1:-}" in
     build build
     mkdir -p out
     ./build/auxmesh extract models/goblet.obj -o out/goblet_bowties.ply --report out/goblet_extract.json
-    echo "wrote out/goblet_bowties.ply and out/goblet_extract.json"
+    ./build/auxmesh lattice models/goblet.obj -o out/goblet_lattice.stl --size 100 --report out/goblet_lattice.json
+    ./build/auxmesh model goblet --size 100 -o out/goblet_100mm.obj
+    ./build/auxmesh estimate out/goblet_lattice.stl --compare out/goblet_100mm.obj --report out/goblet_estimate.json
+    echo "wrote out/goblet_bowties.ply, out/goblet_lattice.stl and their JSON reports"
     ;;
   test)
     install_deps
     build build -DAUXMESH_WERROR=ON
     (cd build && ctest --output-on-failure -j "$(nproc)")
+    bash tools/ci_sanitize.sh
     ;;
   *)
     echo "usage: bash tools/dev.sh demo|test" >&2
