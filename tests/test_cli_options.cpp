@@ -134,8 +134,8 @@ TEST(CliOptions, lattice_refuses_bad_strut_sizes_scales_and_outputs) {
       {
           {lattice + "--strut-width 0", "strut width and thickness must be positive (got 0"},
           {lattice + "--strut-width -1", "must be positive (got -1"},
-          {lattice + "--strut-thickness nan", "must be positive (got 1.000000 and nan mm)"},
-          {lattice + "--strut-width 100", "--strut-width 100 mm and --strut-thickness 1 mm: a strut as wide as the model"},
+          {lattice + "--strut-width 1 --strut-thickness nan", "must be positive (got 1.000000 and nan mm)"},
+          {lattice + "--strut-width 100 --strut-thickness 1", "--strut-width 100 mm and --strut-thickness 1 mm: a strut as wide as the model"},
           {lattice + "--strut-thickness 1e9", "a strut as wide as the model (its longest side is 80.875 mm)"},
           {lattice + "--size 0.5", "a strut as wide as the model (its longest side is 0.5 mm)"},
           {lattice + "--size 0", "--size must be a positive number of mm"},
