@@ -1,9 +1,7 @@
 // What auxmesh writes: an existing output is replaced only by a complete new file (a failed or
 // killed run leaves it byte for byte); the same input and seed give the same bytes, so that
-// reading a written file and writing it again gives the file back; and the lattice of every
-// mesh of the good-mesh corpus is a solid that passes every check once read back from its STL.
+// reading a written file and writing it again gives the file back.
 #include "bad_input_corpus.h"
-#include "lattice_test_helpers.h"
 
 #include "core/mesh_check.h"
 #include "io/read_mesh.h"
@@ -145,52 +143,12 @@ TEST(Determinism, every_model_is_written_with_the_same_bytes_and_reads_back_to_t
     }
 }
 
-// ---------------------------------------------------------------- the lattice of every good mesh
+// ---------------------------------------------------------------- lattice determinism
+// (test_cli_lattice.cpp checks the lattice of every good mesh.)
 
 std::string lattice(const std::filesystem::path& in, const std::filesystem::path& out, const std::string& flags) {
   return auxmesh("lattice " + quoted(in) + " -o " + quoted(out) + " --size 80" + flags);
 }
-
-// The number admesh prints after "label ... :".
-double admesh_figure(const std::string& output, const std::string& label) {
-  std::smatch match;
-  if (!std::regex_search(output, match, std::regex(label + R"([^:\n]*:\s*(-?[0-9.]+))"))) return -1;
-  return std::stod(match[1]);
-}
-
-class GoodMeshLattice : public ::testing::TestWithParam<std::filesystem::path> {};
-
-// As an 80 mm print with the default 1 mm struts: the STL, read back as a printer would get it,
-// passes every exact check (core/solid_check.h), admesh has nothing to fix, and the report says
-// the same.
-TEST_P(GoodMeshLattice, is_a_solid_that_passes_every_check_once_read_back) {
-  if (robustness::built_with_address_sanitizer())
-    GTEST_SKIP() << "minutes per mesh under ASan; test_lattice.cpp and fuzz_lattice run the lattice code there";
-  ScratchFolder folder;
-  const auto stl = folder.file("lattice.stl"), report_file = folder.file("lattice.json");
-  const auto run = run_command(lattice(GetParam(), stl, " --report " + quoted(report_file)));
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  const Mesh solid = build_checked_mesh(read_polygon_soup(stl), stl.string(), {.require_quads = false});
-  const SolidCheck check = check_solid(solid);
-  test::expect_printable(check);
-  const nlohmann::json report = nlohmann::json::parse(file_bytes(report_file));
-  for (const char* key : {"closed", "manifold", "bounds_volume", "outward_oriented"}) EXPECT_TRUE(report[key]) << key;
-  EXPECT_FALSE(report["self_intersecting"]);
-  EXPECT_EQ(report["components"].get<std::size_t>(), check.components);
-  EXPECT_NEAR(check.volume, report["volume_mm3"].get<double>(), 1e-3 * check.volume) << "float rounding only";
-  std::cout << "[lattice] " << GetParam().filename().string() << ": " << solid.number_of_faces() << " triangles, "
-            << check.components << " part(s), " << check.volume << " mm3, wrapped " << report["wrapped"] << "\n";
-  if (!std::filesystem::exists("/usr/bin/admesh")) return;
-  const auto admesh = run_command("admesh " + quoted(stl));
-  ASSERT_EQ(admesh.exit_code, 0) << admesh.output;
-  EXPECT_EQ(admesh_figure(admesh.output, "Number of parts"), double(check.components)) << admesh.output;
-  for (const char* label : {"Total disconnected facets", "Degenerate facets", "Facets reversed", "Backwards edges"})
-    EXPECT_EQ(admesh_figure(admesh.output, label), 0) << label << "\n" << admesh.output;
-}
-
-INSTANTIATE_TEST_SUITE_P(Corpus, GoodMeshLattice, ::testing::ValuesIn(robustness::good_meshes()), [](const auto& info) {
-  return std::regex_replace(info.param.filename().string(), std::regex("[^A-Za-z0-9]"), "_");
-});
 
 // The bytes of a 3MF package's model, without the UUIDs lib3mf draws at random for every
 // object (CGAL's write_3MF gives no way to set them), or empty when unzip is missing.

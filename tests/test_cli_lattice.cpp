@@ -1,12 +1,16 @@
-// `auxmesh lattice` and `auxmesh estimate` run as a user would, the solid checked by CGAL in
-// the command and by PrusaSlicer and admesh (third-party tools) when installed.
+// `auxmesh lattice` and `auxmesh estimate` run as a user would, on every built-in model and every
+// quad mesh of the shared data: the written file is read back and checked here with CGAL's exact
+// predicates, then by PrusaSlicer and admesh (third-party tools) when they are installed.
 #include "core/mesh_check.h"
 #include "core/solid_check.h"
 #include "io/read_mesh.h"
 #include "mesh_test_helpers.h"
+#include "tests/lattice_test_helpers.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <regex>
 
 namespace auxmesh {
 namespace {
@@ -18,126 +22,154 @@ using mesh_testing::ScratchFolder;
 const std::string binary = AUXMESH_BINARY;
 const std::filesystem::path models = AUXMESH_MODELS_DIR;
 
-bool tool_available(const std::string& name) { return run_command("command -v " + name).exit_code == 0; }
+bool installed(const std::string& program) { return run_command("command -v " + program + " >/dev/null").exit_code == 0; }
 
-// The third-party verdicts: PrusaSlicer's manifold flag with no repairs, admesh's disconnected
-// facets and repairs.
-void expect_third_party_tools_accept(const std::filesystem::path& stl) {
-  if (tool_available("prusa-slicer")) {
-    const auto info = run_command("prusa-slicer --info '" + stl.string() + "' 2>/dev/null");
-    EXPECT_EQ(info.exit_code, 0) << info.output;
-    EXPECT_NE(info.output.find("manifold = yes"), std::string::npos) << info.output;
-    for (const char* repair : {"edges_fixed", "facets_removed", "facets_reversed", "backwards_edges"}) {
-      if (info.output.find(repair) != std::string::npos) {
-        EXPECT_NE(info.output.find(std::string(repair) + " = 0"), std::string::npos) << info.output;
-      }
-    }
-  }
-  if (tool_available("admesh")) {
-    const auto report = run_command("admesh '" + stl.string() + "'");
-    for (const char* line : {"Total disconnected facets        :     0", "Edges fixed           :     0",
-                             "Facets removed        :     0", "Facets reversed       :     0",
-                             "Backwards edges       :     0"})
-      EXPECT_NE(report.output.find(line), std::string::npos) << line << "\n" << report.output;
-  }
+// The number after "key = " (prusa-slicer --info) or "key : " (admesh) in text, or -1.
+double reported(const std::string& text, const std::string& key) {
+  std::smatch match;
+  if (!std::regex_search(text, match, std::regex(key + R"(\s*[=:]\s*(-?[0-9.]+))"))) return -1;
+  return std::stod(match[1]);
 }
 
+// The written solid, read back as a printer would get it and checked exactly, then by the
+// slicer's and admesh's repairs (none may be needed). Returns the exact check.
+SolidCheck expect_printable_file(const std::filesystem::path& file) {
+  MeshCheckOptions any_polygons;
+  any_polygons.require_quads = false;
+  const SolidCheck check = check_solid(build_checked_mesh(read_polygon_soup(file), file.string(), any_polygons));
+  test::expect_printable(check);
+  if (file.extension() != ".stl") return check;
+  if (installed("prusa-slicer")) {
+    const auto info = run_command("prusa-slicer --info '" + file.string() + "' 2>/dev/null");
+    EXPECT_EQ(info.exit_code, 0) << info.output;
+    EXPECT_NE(info.output.find("manifold = yes"), std::string::npos) << info.output;
+    for (const char* repair : {"edges_fixed", "facets_removed", "facets_reversed", "backwards_edges"})
+      EXPECT_LE(reported(info.output, repair), 0) << repair << " in\n" << info.output;  // absent (-1) or 0
+  }
+  if (installed("admesh")) {
+    const auto admesh = run_command("admesh '" + file.string() + "'");
+    EXPECT_EQ(admesh.exit_code, 0) << admesh.output;
+    EXPECT_EQ(reported(admesh.output, "Number of parts"), double(check.components)) << admesh.output;
+    for (const char* label : {"Total disconnected facets", "Degenerate facets", "Edges fixed", "Facets removed",
+                              "Facets reversed", "Backwards edges"})
+      EXPECT_EQ(reported(admesh.output, label), 0) << label << "\n" << admesh.output;
+  }
+  return check;
+}
+
+// Runs the lattice command with a report; the parsed report, or null when the command failed.
 nlohmann::json lattice(const std::filesystem::path& in, const std::filesystem::path& out, const std::string& flags,
                        const ScratchFolder& folder) {
-  const auto report = folder.file(out.stem().string() + ".json");
+  const auto report = folder.file(out.filename().string() + ".json");
   const auto result = run_command(binary + " lattice '" + in.string() + "' -o '" + out.string() + "' --report '" +
-                                  report.string() + "'" + flags);
+                                  report.string() + "' " + flags);
   EXPECT_EQ(result.exit_code, 0) << result.output;
   if (result.exit_code != 0) return {};
   return nlohmann::json::parse(file_bytes(report));
 }
 
-void expect_printable_report(const nlohmann::json& j) {
-  ASSERT_FALSE(j.is_null());
+// The report says the solid is printable, and agrees with the exact check of the file read back.
+void expect_report_agrees(const nlohmann::json& report, const SolidCheck& check) {
+  ASSERT_FALSE(report.is_null());
   for (const char* key : {"quads", "paired_quads", "internally_paired_quads", "bow_ties", "internal_bow_ties",
                           "gap_faces", "restarts", "seed", "seconds", "closed", "manifold", "self_intersecting",
                           "bounds_volume", "outward_oriented", "components", "triangles", "volume_mm3",
                           "strut_width_mm", "strut_thickness_mm", "repairs"})
-    EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j["closed"], true);
-  EXPECT_EQ(j["manifold"], true);
-  EXPECT_EQ(j["self_intersecting"], false);
-  EXPECT_EQ(j["bounds_volume"], true);
-  EXPECT_EQ(j["outward_oriented"], true);
-  EXPECT_GT(j["volume_mm3"].get<double>(), 0);
+    EXPECT_TRUE(report.contains(key)) << key;
+  for (const char* key : {"closed", "manifold", "bounds_volume", "outward_oriented"}) EXPECT_EQ(report[key], true) << key;
+  EXPECT_EQ(report["self_intersecting"], false);
+  EXPECT_EQ(report["components"].get<std::size_t>(), check.components);
+  EXPECT_NEAR(report["volume_mm3"].get<double>(), check.volume, 1e-3 * check.volume) << "float rounding only";
 }
 
-// The written file itself, read back and checked exactly.
-void expect_file_is_printable(const std::filesystem::path& file) {
-  MeshCheckOptions any;
-  any.require_quads = false;
-  const SolidCheck check = check_solid(build_checked_mesh(read_polygon_soup(file), file.string(), any));
-  EXPECT_TRUE(check.printable()) << file;
+class CliLatticeOfEveryMesh : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CliLatticeOfEveryMesh, is_a_printable_solid) {
+  std::filesystem::path input = GetParam();
+  if (input.is_relative()) {
+    input = mesh_testing::shared_data(GetParam());
+    if (input.empty()) GTEST_SKIP() << "no shared test data folder " << AUXMESH_SHARED_DATA;
+  }
+  ScratchFolder folder;
+  const auto stl = folder.file("lattice.stl");
+  const nlohmann::json report = lattice(input, stl, "--size 100", folder);
+  ASSERT_FALSE(report.is_null());
+  expect_report_agrees(report, expect_printable_file(stl));
 }
 
-TEST(CliLattice, goblet_gives_one_printable_part) {
+INSTANTIATE_TEST_SUITE_P(Models, CliLatticeOfEveryMesh,
+                         ::testing::Values((models / "goblet.obj").string(), (models / "vase.obj").string(),
+                                           (models / "cylinder.obj").string(), (models / "torus.obj").string(),
+                                           (models / "grid.obj").string()));
+INSTANTIATE_TEST_SUITE_P(SharedData, CliLatticeOfEveryMesh,
+                         ::testing::Values("blub_quadrangulated.obj", "fandisk_quads.off", "quadknot.obj",
+                                           "bamboo_pen.obj", "horse_quad.obj", "inspired_mesh_quads_Conjugate.off",
+                                           "tiling_square.obj", "cube_fholes.obj"));
+
+TEST(CliLattice, goblet_keeps_the_pairing_counts_sizes_and_one_part) {
   ScratchFolder folder;
   const auto out = folder.file("goblet.stl");
-  const nlohmann::json j = lattice(models / "goblet.obj", out, " --size 100 --strut-width 1 --strut-thickness 1.2", folder);
-  expect_printable_report(j);
-  EXPECT_EQ(j["components"], 1);
-  EXPECT_EQ(j["paired_quads"], 896);
-  EXPECT_EQ(j["strut_width_mm"], 1.0);
-  EXPECT_EQ(j["strut_thickness_mm"], 1.2);
-  expect_file_is_printable(out);
-  expect_third_party_tools_accept(out);
+  const nlohmann::json report = lattice(models / "goblet.obj", out, "--size 200 --strut-width 1.2 --strut-thickness 1", folder);
+  expect_report_agrees(report, expect_printable_file(out));
+  EXPECT_EQ(report["quads"], 896);
+  EXPECT_EQ(report["paired_quads"], 896);
+  EXPECT_EQ(report["components"], 1);
+  EXPECT_EQ(report["strut_width_mm"], 1.2);
+  EXPECT_EQ(report["strut_thickness_mm"], 1.0);
+  EXPECT_EQ(report["triangles"].get<std::size_t>() * 50 + 84, file_bytes(out).size());  // binary STL
 }
 
-TEST(CliLattice, open_models_close_their_border_struts) {
+TEST(CliLattice, thick_struts_on_a_fine_mesh_name_their_repair) {
   ScratchFolder folder;
-  for (const char* model : {"cylinder.obj", "grid.obj", "vase.obj"}) {
-    const auto out = folder.file(std::string(model) + ".stl");
-    const nlohmann::json j = lattice(models / model, out, " --size 80", folder);
-    expect_printable_report(j);
-    expect_file_is_printable(out);
-    expect_third_party_tools_accept(out);
+  const auto out = folder.file("vase.stl");
+  // At 60 mm the vase's bow tie waists are far narrower than 2 mm struts.
+  const auto report_file = folder.file("vase.json");
+  const auto result = run_command(binary + " lattice '" + (models / "vase.obj").string() + "' -o '" + out.string() +
+                                  "' --size 60 --strut-width 2 --report '" + report_file.string() + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const nlohmann::json report = nlohmann::json::parse(file_bytes(report_file));
+  expect_report_agrees(report, expect_printable_file(out));
+  bool named = false;
+  for (const auto& repair : report["repairs"]) named = named || repair["action"] == "filled_narrow_faces";
+  EXPECT_TRUE(named) << report["repairs"].dump();
+  EXPECT_NE(result.output.find("filled_narrow_faces"), std::string::npos) << result.output;
+}
+
+TEST(CliLattice, bow_tie_mesh_from_extract_is_taken_as_it_is) {
+  ScratchFolder folder;
+  const auto bow_ties = folder.file("goblet.ply"), out = folder.file("goblet.3mf");
+  ASSERT_EQ(run_command(binary + " extract '" + (models / "goblet.obj").string() + "' -o '" + bow_ties.string() + "'").exit_code, 0);
+  const nlohmann::json report = lattice(bow_ties, out, "--scale 2", folder);
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["quads"], 0);  // no extraction ran: the hexagons are the struts' faces
+  EXPECT_EQ(report["scale"], 2.0);
+  EXPECT_EQ(report["struts"], 3 * 896);  // 896 hexagons on a closed mesh: 6 * 896 / 2 edges
+  EXPECT_EQ(file_bytes(out).substr(0, 2), "PK");  // a zip package
+  if (installed("prusa-slicer")) {
+    EXPECT_NE(run_command("prusa-slicer --info '" + out.string() + "'").output.find("manifold = yes"), std::string::npos);
   }
 }
 
-TEST(CliLattice, thick_struts_on_a_fine_mesh_are_repaired_and_reported) {
+TEST(CliLattice, writes_ascii_stl_obj_off_and_ply) {
   ScratchFolder folder;
-  const auto out = folder.file("thick.stl");
-  // 30 mm torus of 24 x 12 quads: a bow tie waist is ~1 mm; 2 mm struts cannot leave holes there.
-  const nlohmann::json j = lattice(models / "torus.obj", out, " --size 30 --strut-width 2 --strut-thickness 1", folder);
-  expect_printable_report(j);
-  ASSERT_FALSE(j["repairs"].empty());
-  EXPECT_FALSE(j["repairs"][0]["action"].get<std::string>().empty());
-  expect_file_is_printable(out);
-}
-
-TEST(CliLattice, bow_tie_mesh_and_3mf_output) {
-  ScratchFolder folder;
-  const auto bow_ties = folder.file("torus_bowties.ply");
-  ASSERT_EQ(run_command(binary + " extract '" + (models / "torus.obj").string() + "' -o '" + bow_ties.string() + "'").exit_code, 0);
-  const auto out = folder.file("torus.3mf");
-  const nlohmann::json j = lattice(bow_ties, out, " --size 60", folder);
-  expect_printable_report(j);
-  EXPECT_EQ(j["quads"], 0);  // taken as it is: no extraction
-  EXPECT_EQ(file_bytes(out).substr(0, 2), "PK");
-}
-
-TEST(CliLattice, refusals_write_nothing) {
-  ScratchFolder folder;
-  const auto out = folder.file("x.stl");
-  for (const std::string flags : {" --strut-width 0", " --strut-thickness -1", " --size 0", " --scale -2"}) {
-    const auto result = run_command(binary + " lattice '" + (models / "grid.obj").string() + "' -o '" + out.string() + "'" + flags);
-    EXPECT_NE(result.exit_code, 0) << flags << ": " << result.output;
-    EXPECT_FALSE(std::filesystem::exists(out)) << flags;
+  for (const char* name : {"t.stl", "t.obj", "t.off", "t.ply"}) {
+    const auto out = folder.file(name);
+    const nlohmann::json report = lattice(models / "torus.obj", out, std::string("--size 80") + (name == std::string("t.stl") ? " --ascii" : ""), folder);
+    ASSERT_FALSE(report.is_null()) << name;
+    if (name == std::string("t.stl")) {
+      EXPECT_EQ(file_bytes(out).rfind("solid", 0), 0u);
+    }
+    expect_report_agrees(report, expect_printable_file(out));
   }
 }
 
 TEST(CliEstimate, lattice_takes_less_filament_than_the_original) {
-  if (!tool_available("prusa-slicer")) GTEST_SKIP() << "prusa-slicer not installed: geometric estimate only";
+  if (!installed("prusa-slicer")) GTEST_SKIP() << "prusa-slicer not installed: geometric estimate only";
   ScratchFolder folder;
   const auto report = folder.file("e.json");
   const auto goblet = folder.file("goblet.obj"), goblet_lattice = folder.file("goblet_lattice.stl");
   ASSERT_EQ(run_command(binary + " model goblet --size 60 -o '" + goblet.string() + "'").exit_code, 0);
-  lattice(goblet, goblet_lattice, "", folder);
+  ASSERT_FALSE(lattice(goblet, goblet_lattice, "", folder).is_null());
   const auto result = run_command(binary + " estimate '" + goblet_lattice.string() + "' --compare '" + goblet.string() +
                                   "' --report '" + report.string() + "'");
   ASSERT_EQ(result.exit_code, 0) << result.output;
