@@ -9,11 +9,10 @@
 
 namespace auxmesh::testing {
 
-// W x H torus grid whose face (i, j) has index j*W + i and corners (i,j),(i+1,j),(i+1,j+1),(i,j+1)
-// (mod W, H); positions on a torus of revolution. grid_coordinates() gives the flat (i, j).
+// W x H torus (major radius 3, minor 1) whose face (i, j) has index j*W + i and corners
+// (i,j),(i+1,j),(i+1,j+1),(i,j+1) (mod W, H); make_grid(W, H) is the open grid of unit quads
+// with the same indexing.
 Mesh torus_grid(int width, int height);
-// Open W x H grid of unit quads in z = 0; face (i, j) has index j*W + i.
-Mesh plane_grid(int width, int height);
 
 // Checks: valid polygon mesh, same components, boundary loops and Euler characteristic as
 // `input`, no face of (near) zero area, every face oriented like the input surface nearby.

@@ -2,6 +2,7 @@
 // invariants of the bow tie mesh.
 #include "core/errors.h"
 #include "core/extract_bow_ties.h"
+#include "core/models.h"
 #include "extract_test_helpers.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +16,6 @@ namespace auxmesh {
 namespace {
 
 using testing::expect_valid_bow_tie_mesh;
-using testing::plane_grid;
 using testing::torus_grid;
 using Flat = std::array<double, 2>;
 using Cell = std::vector<Flat>;
@@ -141,7 +141,7 @@ TEST(Extract, torus_grid_geometry_follows_general_attractions) {
 
 TEST(Extract, plane_grid_has_exact_coordinates) {
   const int W = 6, H = 5;
-  const Mesh quads = plane_grid(W, H);
+  const Mesh quads = make_grid(W, H);
   const ExtractResult r = extract_bow_ties(quads, regular_start());
   // Exact in binary floating point: the fractions are multiples of 1/8.
   const Mesh& out = r.bow_tie_mesh;
@@ -209,7 +209,7 @@ TEST(Extract, torus_pairs_and_internally_pairs_every_quad) {
 }
 
 TEST(Extract, plane_grid_invariants_from_any_start) {
-  const Mesh quads = plane_grid(7, 5);  // odd width: a column stays unpaired somewhere
+  const Mesh quads = make_grid(7, 5);  // odd width: a column stays unpaired somewhere
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     ExtractOptions options;
     options.pairing.seed = seed;
@@ -230,7 +230,7 @@ TEST(Extract, same_seed_same_result) {
 }
 
 TEST(Extract, refuses_bad_start_and_attractions) {
-  const Mesh quads = plane_grid(4, 4);
+  const Mesh quads = make_grid(4, 4);
   ExtractOptions options;
   options.pairing.start_face = 99;
   EXPECT_THROW(extract_bow_ties(quads, options), InvalidInputError);
