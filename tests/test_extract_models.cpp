@@ -28,24 +28,26 @@ TEST(ExtractModels, open_cylinder_pairs_all_and_internally_all_but_one_ring) {
   }
 }
 
-TEST(ExtractModels, goblet_pairs_and_internally_pairs_all_896_quads) {
-  const Mesh quads = make_goblet();
-  const ExtractResult r = extract_bow_ties(quads);
-  EXPECT_EQ(r.pairing.quads, 896u);
-  EXPECT_EQ(r.pairing.paired_quads, 896u);
-  EXPECT_EQ(r.pairing.internally_paired_quads, 896u);
-  EXPECT_EQ(r.gap_faces, 0u);
-  expect_valid_bow_tie_mesh(quads, r.bow_tie_mesh);
-}
-
-TEST(ExtractModels, vase_matches_the_papers_counts) {
-  // Paper, Table 2: vase 2784 quads, 2784 paired, 2752 internally paired.
-  const Mesh quads = make_vase();
-  const ExtractResult r = extract_bow_ties(quads);
-  EXPECT_EQ(r.pairing.quads, 2784u);
-  EXPECT_EQ(r.pairing.paired_quads, 2784u);
-  EXPECT_EQ(r.pairing.internally_paired_quads, 2752u);
-  expect_valid_bow_tie_mesh(quads, r.bow_tie_mesh);
+// The paper's Table 2: goblet 896 quads, all paired and internally paired (no gap); vase 2784
+// quads, 2784 paired, 2752 internally paired.
+TEST(ExtractModels, goblet_and_vase_match_the_papers_counts) {
+  struct Expected {
+    const char* name;
+    Mesh quads;
+    std::size_t count, paired, internally_paired;
+  };
+  for (const Expected& model : {Expected{"goblet", make_goblet(), 896, 896, 896},
+                                Expected{"vase", make_vase(), 2784, 2784, 2752}}) {
+    SCOPED_TRACE(model.name);
+    const ExtractResult r = extract_bow_ties(model.quads);
+    EXPECT_EQ(r.pairing.quads, model.count);
+    EXPECT_EQ(r.pairing.paired_quads, model.paired);
+    EXPECT_EQ(r.pairing.internally_paired_quads, model.internally_paired);
+    if (model.internally_paired == model.count) {
+      EXPECT_EQ(r.gap_faces, 0u);
+    }
+    expect_valid_bow_tie_mesh(model.quads, r.bow_tie_mesh);
+  }
 }
 
 TEST(ExtractModels, every_model_keeps_the_invariants) {
