@@ -14,8 +14,5 @@ seconds=${AUXMESH_FUZZ_SECONDS:-30}
 CXX=clang++ cmake -S tests/fuzz -B "$dir" -G Ninja -DAUXMESH_FUZZ_SECONDS="$seconds" >/dev/null
 cmake --build "$dir" -j "$(nproc)" --target auxmesh auxmesh_tests fuzzers
 # The sanitizers' options are built into the programs (tests/fuzz/sanitizer_defaults.cpp).
-# The lattice and sheet suites (CGAL corefinement, alpha wrapping, exact 2D Booleans) have not been
-# timed under the sanitizers yet; they run in the normal stage. AUXMESH_SANITIZE_ALL=1 runs them too.
-exclude='^(Lattice|CliLattice|CliEstimate|CliSheet|Sheet|SheetFromSvg|SheetRegion|SheetSolid|SolidCheck)\.'
-[ "${AUXMESH_SANITIZE_ALL:-0}" = 1 ] && exclude='^$'
-ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" -E "$exclude"
+# Every unit test (the lattice and sheet suites included: about 5 minutes here) and each fuzz target.
+ctest --test-dir "$dir" --output-on-failure -j "$(nproc)"

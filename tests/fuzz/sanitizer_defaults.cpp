@@ -12,5 +12,6 @@ AUXMESH_SANITIZER_HOOK __asan_default_options() {
 AUXMESH_SANITIZER_HOOK __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1:exitcode=87"; }
 
 // CGAL 5.5's write_3MF releases neither lib3mf's model nor its property handlers: a leak of
-// third-party code, once per 3MF file written, just before auxmesh exits.
-AUXMESH_SANITIZER_HOOK __lsan_default_suppressions() { return "leak:CGAL::IO::write_3MF\n"; }
+// third-party code, once per 3MF file written, just before auxmesh exits. (The model's stack
+// may not show write_3MF, which is inlined: hence lib3mf_createmodel too.)
+AUXMESH_SANITIZER_HOOK __lsan_default_suppressions() { return "leak:CGAL::IO::write_3MF\nleak:lib3mf_createmodel\n"; }
