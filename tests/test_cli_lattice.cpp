@@ -163,12 +163,15 @@ TEST(CliLattice, writes_ascii_stl_obj_off_and_ply) {
   }
 }
 
-TEST(CliEstimate, lattice_takes_less_filament_than_the_original) {
+// As in the paper's Table 1. At 100 mm with the default struts (the README's demo) the lattice
+// slices to 0.96 of the solid goblet's time and 0.25 of its filament; smaller goblets take longer
+// as lattices (1.2x at 60 mm: many short perimeters), so the size matters here.
+TEST(CliEstimate, lattice_takes_less_time_and_filament_than_the_original) {
   if (!installed("prusa-slicer")) GTEST_SKIP() << "prusa-slicer not installed: geometric estimate only";
   ScratchFolder folder;
   const auto report = folder.file("e.json");
   const auto goblet = folder.file("goblet.obj"), goblet_lattice = folder.file("goblet_lattice.stl");
-  ASSERT_EQ(run_command(binary + " model goblet --size 60 -o '" + goblet.string() + "'").exit_code, 0);
+  ASSERT_EQ(run_command(binary + " model goblet --size 100 -o '" + goblet.string() + "'").exit_code, 0);
   ASSERT_FALSE(lattice(goblet, goblet_lattice, "", folder).is_null());
   const auto result = run_command(binary + " estimate '" + goblet_lattice.string() + "' --compare '" + goblet.string() +
                                   "' --report '" + report.string() + "'");
@@ -177,6 +180,7 @@ TEST(CliEstimate, lattice_takes_less_filament_than_the_original) {
   ASSERT_FALSE(j["slicer"].is_null()) << result.output;
   ASSERT_FALSE(j["compare"]["slicer"].is_null()) << result.output;
   EXPECT_LT(j["slicer"]["filament_mm"].get<double>(), j["compare"]["slicer"]["filament_mm"].get<double>());
+  EXPECT_LT(j["slicer"]["print_seconds"].get<double>(), j["compare"]["slicer"]["print_seconds"].get<double>());
   EXPECT_LT(j["volume_mm3"].get<double>(), j["compare"]["volume_mm3"].get<double>());
 }
 
