@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -25,6 +26,9 @@ using Clock = std::chrono::steady_clock;
 constexpr double clamp_steps[] = {0.75, 0.5, 0.35, 0.25};
 // Largest lattice area, in units of alpha^2, handed to the alpha wrap (a few minutes).
 constexpr double max_wrap_cells = 2.5e5;
+// The union of the colliding parts may differ from the self-intersecting lattice's signed volume
+// by their overlaps: at most this fraction.
+constexpr double max_union_volume_change = 0.01;
 // A colliding side of a node is thinned by halves down to this fraction of its offset.
 constexpr double min_side_scale = 1.0 / 16;
 
@@ -88,6 +92,7 @@ class LatticeBuilder {
       if (!repair_collisions(construction, pairs)) break;
     }
     add_collision_repairs(result.repairs);
+    if (!result.check.printable()) autorefine(construction.solid, result);
     if (!result.check.printable()) wrap(construction.solid, result);
     result.solid = std::move(construction.solid);
     return result;
@@ -198,6 +203,58 @@ class LatticeBuilder {
     }
   }
 
+  // What the local repairs cannot change (faces of the input that overlap: a folded vertex star,
+  // crossing parts) is resolved by the union of the colliding parts, when CGAL's autorefinement
+  // manages it and changed the lattice only there.
+  void autorefine(Mesh& solid, LatticeResult& result) {
+    if (!options_.allow_autorefine || !result.check.self_intersecting) return;
+    auto start = Clock::now();
+    const auto pairs = find_self_intersections(solid);
+    result.check_seconds += seconds_since(start);
+    tell("local repairs left " + std::to_string(pairs.size()) + " intersecting triangle pairs: autorefining");
+    start = Clock::now();
+    std::optional<Mesh> refined = autorefine_union(solid);
+    result.build_seconds += seconds_since(start);
+    if (!refined) return;
+    start = Clock::now();
+    const SolidCheck check = check_solid(*refined);
+    result.check_seconds += seconds_since(start);
+    if (!check.printable() || !changed_only_near(solid, result.check.volume, *refined, check.volume, pairs)) return;
+    solid = std::move(*refined);
+    result.check = check;
+    result.autorefined = true;
+    result.repairs.push_back({"autorefined", pairs.size(),
+                              "local repairs left these intersecting triangle pairs (faces of the input that "
+                              "overlap: a folded vertex or crossing parts): CGAL's autorefinement cut them along "
+                              "their intersections and kept the union of the colliding struts"});
+  }
+
+  // CGAL's autorefinement drops whole patches of the surface where an intersection curve ends
+  // inside it: accept its result only when the volume is kept (the overlaps are small) and every
+  // vertex it removed lay near a colliding triangle.
+  bool changed_only_near(const Mesh& before, double volume_before, const Mesh& after, double volume_after,
+                         const std::vector<std::pair<Face, Face>>& pairs) const {
+    if (!(std::abs(volume_after - volume_before) <= max_union_volume_change * std::abs(volume_before))) return false;
+    const double margin = options_.strut_width + options_.strut_thickness;
+    std::vector<CGAL::Bbox_3> near;
+    for (const auto& [f, g] : pairs)
+      for (Face t : {f, g}) {
+        CGAL::Bbox_3 box;
+        for (Vertex v : CGAL::vertices_around_face(before.halfedge(t), before)) box += before.point(v).bbox();
+        near.emplace_back(box.xmin() - margin, box.ymin() - margin, box.zmin() - margin, box.xmax() + margin,
+                          box.ymax() + margin, box.zmax() + margin);
+      }
+    std::vector<Point> kept(after.points().begin(), after.points().end());
+    std::sort(kept.begin(), kept.end());
+    for (Vertex v : before.vertices()) {
+      const Point& p = before.point(v);
+      if (std::binary_search(kept.begin(), kept.end(), p)) continue;
+      if (std::none_of(near.begin(), near.end(), [&](const CGAL::Bbox_3& box) { return CGAL::do_overlap(box, p.bbox()); }))
+        return false;
+    }
+    return true;
+  }
+
   void wrap(Mesh& solid, LatticeResult& result) {
     if (!options_.allow_wrap)
       throw TopologyError("lattice: no valid solid after " + std::to_string(result.repair_rounds) +
@@ -220,7 +277,7 @@ class LatticeBuilder {
       throw TopologyError("lattice: no valid solid could be made, even by alpha wrapping (a bug: please report it)");
     result.wrapped = true;
     result.repairs.push_back({"alpha_wrap", 1,
-                              "local repairs left self-intersections: the whole lattice was replaced by its "
+                              "local repairs and autorefinement left self-intersections: the whole lattice was replaced by its "
                               "CGAL alpha wrap (alpha " +
                                   format_fraction(alpha) + " mm, offset " + format_fraction(alpha / 20) +
                                   " mm), which rounds edges and may close small holes"});

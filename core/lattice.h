@@ -26,6 +26,7 @@ struct LatticeOptions {
   double strut_thickness = 0.8;  // mm, along the surface normal
   NarrowFacePolicy narrow_faces = NarrowFacePolicy::fill;
   int max_repair_rounds = 6;     // exact check + local repair rounds before the last resort
+  bool allow_autorefine = true;  // then: the union of what still collides (CGAL autorefinement)
   bool allow_wrap = true;        // last resort: CGAL::alpha_wrap_3 of the whole lattice
   std::function<void(const std::string&)> progress;  // told each stage; may be empty
 };
@@ -43,13 +44,15 @@ struct LatticeResult {
   std::vector<LatticeRepair> repairs;  // empty when the direct construction was valid
   std::size_t struts = 0;              // edges of the input
   int repair_rounds = 0;               // exact checks that found self-intersections
+  bool autorefined = false;            // collisions left by the local repairs were united
   bool wrapped = false;                // solid comes from the alpha-wrap last resort
   double build_seconds = 0, check_seconds = 0;
 };
 
 // Builds the lattice of `polygons`: per face, corners inset in the face plane by strut_width/2;
 // every point offset along its vertex normal by ±strut_thickness/2; top, bottom, hole walls and
-// outer walls along border edges stitched. Then checks exactly and repairs what collides.
+// outer walls along border edges stitched. Then checks exactly and repairs what collides:
+// locally, then by the union of what still collides, and as a last resort by an alpha wrap.
 // Preconditions: a valid polygon Surface_mesh (any face sizes, closed or open, any genus).
 // Throws InvalidInputError for an empty mesh or non-positive sizes, TopologyError when no
 // valid solid could be made (never returns a solid that fails check_solid).

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace auxmesh::lattice_detail {
@@ -79,6 +80,13 @@ Construction construct(const Mesh& polygons, const Frame& frame, const Parameter
 
 // p rounded to 32-bit floats, the precision of STL and 3MF files.
 Point float_point(const Point& p);
+
+// Before the last resort: CGAL's autorefinement of a closed triangle mesh (exact constructions):
+// the self-intersecting parts are cut along their intersection curves and what lies inside is
+// removed, which keeps the union; then rounded to float. nullopt when CGAL cannot (coplanar
+// triple intersections, ambiguous contacts); the caller checks the result (it may be wrong where
+// an intersection curve ends at a vertex, e.g. a folded vertex star).
+std::optional<Mesh> autorefine_union(const Mesh& triangles);
 
 // Last resort: CGAL::alpha_wrap_3 around any triangle mesh (self-intersections allowed): a
 // watertight, 2-manifold, intersection-free wrap at distance `offset`, details above `alpha` kept,

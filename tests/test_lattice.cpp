@@ -146,23 +146,45 @@ TEST(Lattice, one_solid_per_connected_part) {
   EXPECT_NEAR(result.check.volume, 2 * 4 * 10 * 1 * 1, 1e-6 * 80);
 }
 
-// Two squares whose struts pass through each other: no local repair can separate them.
+// Two squares whose struts pass through each other: no local repair can separate them (their
+// faces are filled and borders made flush, and the two plates still cross).
 Mesh crossing_squares() {
   return test::mesh_from_polygons({{Point(0, 0, 0), Point(10, 0, 0), Point(10, 10, 0), Point(0, 10, 0)},
                                    {Point(5, 0, -5), Point(5, 0, 5), Point(5, -10, 5), Point(5, -10, -5)}});
 }
 
-TEST(Lattice, crossing_parts_fall_back_to_the_alpha_wrap) {
+// Local repairs only: what is left when autorefinement and wrap are off.
+LatticeOptions local_repairs_only() {
+  LatticeOptions options = sizes(1, 1);
+  options.allow_autorefine = false;
+  options.allow_wrap = false;
+  return options;
+}
+
+TEST(Lattice, crossing_parts_are_united_by_autorefinement) {
+  ASSERT_THROW(build_lattice(crossing_squares(), local_repairs_only()), TopologyError);
   const LatticeResult result = build_lattice(crossing_squares(), sizes(1, 1));
+  expect_valid_solid(result.solid);
+  EXPECT_TRUE(result.autorefined);
+  EXPECT_FALSE(result.wrapped);
+  EXPECT_TRUE(has_repair(result, "autorefined"));
+  EXPECT_EQ(result.check.components, 1u);  // the union of the two squares' lattices
+  // Sharp: the plates keep their exact extent (the wrap would add its offset and round them).
+  const CGAL::Bbox_3 box = CGAL::bbox_3(result.solid.points().begin(), result.solid.points().end());
+  EXPECT_EQ(box, CGAL::Bbox_3(0, -10, -5, 10, 10, 5));
+}
+
+TEST(Lattice, crossing_parts_fall_back_to_the_alpha_wrap) {
+  LatticeOptions options = sizes(1, 1);
+  options.allow_autorefine = false;
+  const LatticeResult result = build_lattice(crossing_squares(), options);
   expect_valid_solid(result.solid);
   EXPECT_TRUE(result.wrapped);
   EXPECT_TRUE(has_repair(result, "alpha_wrap"));
 }
 
 TEST(Lattice, refuses_rather_than_returning_a_broken_solid) {
-  LatticeOptions options = sizes(1, 1);
-  options.allow_wrap = false;
-  EXPECT_THROW(build_lattice(crossing_squares(), options), TopologyError);
+  EXPECT_THROW(build_lattice(crossing_squares(), local_repairs_only()), TopologyError);
 }
 
 TEST(Lattice, rejects_bad_sizes_and_empty_meshes) {
