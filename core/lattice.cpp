@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -27,21 +28,28 @@ constexpr double clamp_steps[] = {0.75, 0.5, 0.35, 0.25};
 // Largest lattice area, in units of alpha^2, handed to the alpha wrap (a few minutes).
 constexpr double max_wrap_cells = 2.5e5;
 // The union of the colliding parts may differ from the self-intersecting lattice's signed volume
-// by their overlaps: at most this fraction.
+// by their overlaps: at most this fraction. The local wrap adds material (its offset, concave
+// corners and holes narrower than alpha), but only in its region: there only losses are bounded.
 constexpr double max_union_volume_change = 0.01;
+constexpr double no_limit = std::numeric_limits<double>::infinity();
+// The local wrap covers the colliding triangles and this many strut sizes around them, so that
+// the collisions lie strictly inside it and its cut ends meet whole struts.
+constexpr double region_margin = 2.5;
 // A colliding side of a node is thinned by halves down to this fraction of its offset.
 constexpr double min_side_scale = 1.0 / 16;
 
+double triangle_area(const Mesh& triangles, Face f) {
+  const Halfedge h = triangles.halfedge(f);
+  const Point& a = triangles.point(triangles.source(h));
+  return std::sqrt(CGAL::cross_product(triangles.point(triangles.target(h)) - a,
+                                       triangles.point(triangles.target(triangles.next(h))) - a)
+                       .squared_length()) /
+         2;
+}
+
 double surface_area(const Mesh& triangles) {
   double area = 0;
-  for (Face f : triangles.faces()) {
-    const Halfedge h = triangles.halfedge(f);
-    const Point& a = triangles.point(triangles.source(h));
-    area += std::sqrt(CGAL::cross_product(triangles.point(triangles.target(h)) - a,
-                                          triangles.point(triangles.target(triangles.next(h))) - a)
-                          .squared_length()) /
-            2;
-  }
+  for (Face f : triangles.faces()) area += triangle_area(triangles, f);
   return area;
 }
 
@@ -92,7 +100,7 @@ class LatticeBuilder {
       if (!repair_collisions(construction, pairs)) break;
     }
     add_collision_repairs(result.repairs);
-    if (!result.check.printable()) autorefine(construction.solid, result);
+    if (!result.check.printable()) unite_collisions(construction.solid, result);
     if (!result.check.printable()) wrap(construction.solid, result);
     result.solid = std::move(construction.solid);
     return result;
@@ -204,55 +212,106 @@ class LatticeBuilder {
   }
 
   // What the local repairs cannot change (faces of the input that overlap: a folded vertex star,
-  // crossing parts) is resolved by the union of the colliding parts, when CGAL's autorefinement
-  // manages it and changed the lattice only there.
-  void autorefine(Mesh& solid, LatticeResult& result) {
-    if (!options_.allow_autorefine || !result.check.self_intersecting) return;
+  // crossing parts) is resolved by a union: first CGAL's autorefinement of the lattice (exact,
+  // nothing rounded), else the union with an alpha wrap of the region around the collisions
+  // (rounded there only). Each result is kept only when it passes the check and changed the
+  // lattice only near the collisions.
+  void unite_collisions(Mesh& solid, LatticeResult& result) {
+    if (!result.check.self_intersecting || !(options_.allow_autorefine || options_.allow_local_wrap)) return;
     auto start = Clock::now();
     const auto pairs = find_self_intersections(solid);
     result.check_seconds += seconds_since(start);
-    tell("local repairs left " + std::to_string(pairs.size()) + " intersecting triangle pairs: autorefining");
+    const std::string left = "local repairs left " + std::to_string(pairs.size()) + " intersecting triangle pairs";
+    const double strut = std::max(options_.strut_width, options_.strut_thickness);
+    if (options_.allow_autorefine) {
+      tell(left + ": autorefining them");
+      start = Clock::now();
+      std::optional<Mesh> united = autorefine_union(solid);
+      result.build_seconds += seconds_since(start);
+      if (accept_union(solid, united, boxes_around(solid, pairs, 2 * strut), max_union_volume_change,
+                       max_union_volume_change, result)) {
+        result.autorefined = true;
+        result.repairs.push_back({"autorefined", pairs.size(),
+                                  left + " (faces of the input that overlap: a folded vertex or crossing parts): "
+                                  "CGAL's autorefinement cut them along their intersections and kept the union of "
+                                  "the colliding struts"});
+        return;
+      }
+    }
+    if (!options_.allow_local_wrap) return;
+    const double alpha = std::min(options_.strut_width, options_.strut_thickness);
+    const double margin = region_margin * strut;
+    const std::vector<CGAL::Bbox_3> near = boxes_around(solid, pairs, margin);
+    std::vector<Face> region;
+    std::vector<CGAL::Bbox_3> wrapped;  // what the wrap may cover: the region's faces, grown by alpha
+    double area = 0;
+    for (Face f : solid.faces())
+      if (overlaps_any(near, face_box(solid, f))) {
+        region.push_back(f);
+        wrapped.push_back(grown(face_box(solid, f), alpha));
+        area += triangle_area(solid, f);
+      }
+    if (!(area / (alpha * alpha) <= max_wrap_cells)) return;
+    tell(left + ": wrapping the region around them (" + std::to_string(region.size()) + " triangles, alpha " +
+         format_fraction(alpha) + " mm)");
     start = Clock::now();
-    std::optional<Mesh> refined = autorefine_union(solid);
+    std::optional<Mesh> united = unite_with_local_wrap(solid, region, alpha, alpha / 20);
     result.build_seconds += seconds_since(start);
-    if (!refined) return;
-    start = Clock::now();
-    const SolidCheck check = check_solid(*refined);
-    result.check_seconds += seconds_since(start);
-    if (!check.printable() || !changed_only_near(solid, result.check.volume, *refined, check.volume, pairs)) return;
-    solid = std::move(*refined);
-    result.check = check;
-    result.autorefined = true;
-    result.repairs.push_back({"autorefined", pairs.size(),
-                              "local repairs left these intersecting triangle pairs (faces of the input that "
-                              "overlap: a folded vertex or crossing parts): CGAL's autorefinement cut them along "
-                              "their intersections and kept the union of the colliding struts"});
+    if (accept_union(solid, united, wrapped, max_union_volume_change, no_limit, result)) {
+      result.locally_wrapped = true;
+      result.repairs.push_back({"wrapped_collisions", pairs.size(),
+                                left + " (faces of the input that overlap: a folded vertex or crossing parts): the "
+                                "region within " + format_fraction(margin) + " mm of them was united with its CGAL "
+                                "alpha wrap (alpha " + format_fraction(alpha) + " mm, offset " +
+                                format_fraction(alpha / 20) + " mm), which rounds the struts there only"});
+    }
   }
 
-  // CGAL's autorefinement drops whole patches of the surface where an intersection curve ends
-  // inside it: accept its result only when the volume is kept (the overlaps are small) and every
-  // vertex it removed lay near a colliding triangle.
-  bool changed_only_near(const Mesh& before, double volume_before, const Mesh& after, double volume_after,
-                         const std::vector<std::pair<Face, Face>>& pairs) const {
-    if (!(std::abs(volume_after - volume_before) <= max_union_volume_change * std::abs(volume_before))) return false;
-    const double margin = options_.strut_width + options_.strut_thickness;
-    std::vector<CGAL::Bbox_3> near;
-    for (const auto& [f, g] : pairs)
-      for (Face t : {f, g}) {
-        CGAL::Bbox_3 box;
-        for (Vertex v : CGAL::vertices_around_face(before.halfedge(t), before)) box += before.point(v).bbox();
-        near.emplace_back(box.xmin() - margin, box.ymin() - margin, box.zmin() - margin, box.xmax() + margin,
-                          box.ymax() + margin, box.zmax() + margin);
-      }
-    std::vector<Point> kept(after.points().begin(), after.points().end());
+  // Keeps `united` as the solid when it passes the check, its volume lost at most `max_loss` and
+  // gained at most `max_gain` (fractions of the self-intersecting lattice's signed volume: a wrong
+  // union drops whole patches) and every vertex it removed lay in `near`.
+  bool accept_union(Mesh& solid, std::optional<Mesh>& united, const std::vector<CGAL::Bbox_3>& near,
+                    double max_loss, double max_gain, LatticeResult& result) {
+    if (!united) return false;
+    const auto start = Clock::now();
+    const SolidCheck check = check_solid(*united);
+    result.check_seconds += seconds_since(start);
+    const double before = result.check.volume, gain = check.volume - before;
+    if (!check.printable() || !(-gain <= max_loss * std::abs(before)) || gain > max_gain * std::abs(before))
+      return false;
+    std::vector<Point> kept(united->points().begin(), united->points().end());
     std::sort(kept.begin(), kept.end());
-    for (Vertex v : before.vertices()) {
-      const Point& p = before.point(v);
-      if (std::binary_search(kept.begin(), kept.end(), p)) continue;
-      if (std::none_of(near.begin(), near.end(), [&](const CGAL::Bbox_3& box) { return CGAL::do_overlap(box, p.bbox()); }))
-        return false;
+    for (Vertex v : solid.vertices()) {
+      const Point& p = solid.point(v);
+      if (!std::binary_search(kept.begin(), kept.end(), p) && !overlaps_any(near, p.bbox())) return false;
     }
+    solid = std::move(*united);
+    result.check = check;
     return true;
+  }
+
+  static CGAL::Bbox_3 face_box(const Mesh& triangles, Face f) {
+    CGAL::Bbox_3 box;
+    for (Vertex v : CGAL::vertices_around_face(triangles.halfedge(f), triangles)) box += triangles.point(v).bbox();
+    return box;
+  }
+
+  static CGAL::Bbox_3 grown(const CGAL::Bbox_3& box, double margin) {
+    return {box.xmin() - margin, box.ymin() - margin, box.zmin() - margin,
+            box.xmax() + margin, box.ymax() + margin, box.zmax() + margin};
+  }
+
+  // The boxes of the colliding triangles, grown by `margin`.
+  static std::vector<CGAL::Bbox_3> boxes_around(const Mesh& triangles, const std::vector<std::pair<Face, Face>>& pairs,
+                                                double margin) {
+    std::vector<CGAL::Bbox_3> boxes;
+    for (const auto& [f, g] : pairs)
+      for (Face t : {f, g}) boxes.push_back(grown(face_box(triangles, t), margin));
+    return boxes;
+  }
+
+  static bool overlaps_any(const std::vector<CGAL::Bbox_3>& boxes, const CGAL::Bbox_3& box) {
+    return std::any_of(boxes.begin(), boxes.end(), [&](const CGAL::Bbox_3& b) { return CGAL::do_overlap(b, box); });
   }
 
   void wrap(Mesh& solid, LatticeResult& result) {
@@ -277,7 +336,7 @@ class LatticeBuilder {
       throw TopologyError("lattice: no valid solid could be made, even by alpha wrapping (a bug: please report it)");
     result.wrapped = true;
     result.repairs.push_back({"alpha_wrap", 1,
-                              "local repairs and autorefinement left self-intersections: the whole lattice was replaced by its "
+                              "local repairs and unions left self-intersections: the whole lattice was replaced by its "
                               "CGAL alpha wrap (alpha " +
                                   format_fraction(alpha) + " mm, offset " + format_fraction(alpha / 20) +
                                   " mm), which rounds edges and may close small holes"});

@@ -88,6 +88,17 @@ Point float_point(const Point& p);
 // an intersection curve ends at a vertex, e.g. a folded vertex star).
 std::optional<Mesh> autorefine_union(const Mesh& triangles);
 
+// Before the last resort: the union of a closed triangle mesh with the alpha wrap of `region`
+// (faces around what still collides; alpha_wrap_soup), by corefinement: the collisions end up
+// strictly inside the wrap, the rest of the mesh keeps its sharp edges. Rounded to float;
+// nullopt when CGAL fails. The caller checks the result.
+std::optional<Mesh> unite_with_local_wrap(const Mesh& triangles, const std::vector<Face>& region, double alpha,
+                                          double offset);
+
+// The alpha wrap of a triangle soup, in double coordinates.
+Mesh alpha_wrap_soup(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
+                     double alpha, double offset);
+
 // Last resort: CGAL::alpha_wrap_3 around any triangle mesh (self-intersections allowed): a
 // watertight, 2-manifold, intersection-free wrap at distance `offset`, details above `alpha` kept,
 // in float coordinates.

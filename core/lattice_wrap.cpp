@@ -12,4 +12,11 @@ Mesh alpha_wrap_solid(const Mesh& triangles, double alpha, double offset) {
   return wrap;
 }
 
+Mesh alpha_wrap_soup(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
+                     double alpha, double offset) {
+  Mesh wrap;
+  CGAL::alpha_wrap_3(points, triangles, alpha, offset, wrap);
+  return wrap;
+}
+
 }  // namespace auxmesh::lattice_detail

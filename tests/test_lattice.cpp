@@ -153,10 +153,11 @@ Mesh crossing_squares() {
                                    {Point(5, 0, -5), Point(5, 0, 5), Point(5, -10, 5), Point(5, -10, -5)}});
 }
 
-// Local repairs only: what is left when autorefinement and wrap are off.
+// Local repairs only: what is left when the unions and the wrap are off.
 LatticeOptions local_repairs_only() {
   LatticeOptions options = sizes(1, 1);
   options.allow_autorefine = false;
+  options.allow_local_wrap = false;
   options.allow_wrap = false;
   return options;
 }
@@ -174,9 +175,42 @@ TEST(Lattice, crossing_parts_are_united_by_autorefinement) {
   EXPECT_EQ(box, CGAL::Bbox_3(0, -10, -5, 10, 10, 5));
 }
 
+// A 10 x 10 grid of 4 mm squares in z = 0 crossed by a 5 x 5 grid in the plane y = 20.1, shifted
+// by 0.3 mm so that no strut faces are coplanar: the struts cross only around their meeting line.
+Mesh crossing_grids() {
+  std::vector<test::Polygon> squares;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      squares.push_back({Point(4 * i, 4 * j, 0), Point(4 * i + 4, 4 * j, 0), Point(4 * i + 4, 4 * j + 4, 0),
+                         Point(4 * i, 4 * j + 4, 0)});
+  for (int i = 0; i < 5; ++i)
+    for (int k = 0; k < 5; ++k) {
+      const double x = 10.3 + 4 * i, z = -9.7 + 4 * k;
+      squares.push_back({Point(x, 20.1, z), Point(x, 20.1, z + 4), Point(x + 4, 20.1, z + 4), Point(x + 4, 20.1, z)});
+    }
+  return test::mesh_from_polygons(squares);
+}
+
+TEST(Lattice, crossing_parts_are_united_with_a_local_wrap_without_autorefinement) {
+  LatticeOptions options = sizes(1, 1);
+  options.allow_autorefine = false;
+  const LatticeResult result = build_lattice(crossing_grids(), options);
+  expect_valid_solid(result.solid);
+  EXPECT_TRUE(result.locally_wrapped);
+  EXPECT_FALSE(result.wrapped);
+  EXPECT_TRUE(has_repair(result, "wrapped_collisions"));
+  EXPECT_EQ(result.check.components, 1u);
+  // Far from the crossing the struts stay sharp: the flat grid's outer corners are exact.
+  const CGAL::Bbox_3 box = CGAL::bbox_3(result.solid.points().begin(), result.solid.points().end());
+  EXPECT_EQ(box.xmin(), -0.5);
+  EXPECT_EQ(box.ymin(), -0.5);
+  EXPECT_EQ(box.xmax(), 40.5);
+}
+
 TEST(Lattice, crossing_parts_fall_back_to_the_alpha_wrap) {
   LatticeOptions options = sizes(1, 1);
   options.allow_autorefine = false;
+  options.allow_local_wrap = false;
   const LatticeResult result = build_lattice(crossing_squares(), options);
   expect_valid_solid(result.solid);
   EXPECT_TRUE(result.wrapped);
