@@ -74,7 +74,7 @@ void expect_report_agrees(const nlohmann::json& report, const SolidCheck& check)
   for (const char* key : {"quads", "paired_quads", "internally_paired_quads", "bow_ties", "internal_bow_ties",
                           "gap_faces", "restarts", "seed", "seconds", "closed", "manifold", "self_intersecting",
                           "bounds_volume", "outward_oriented", "components", "triangles", "volume_mm3",
-                          "strut_width_mm", "strut_thickness_mm", "repairs"})
+                          "strut_width_mm", "strut_thickness_mm", "repairs", "autorefined", "locally_wrapped", "wrapped"})
     EXPECT_TRUE(report.contains(key)) << key;
   for (const char* key : {"closed", "manifold", "bounds_volume", "outward_oriented"}) EXPECT_EQ(report[key], true) << key;
   EXPECT_EQ(report["self_intersecting"], false);
@@ -95,6 +95,9 @@ TEST_P(CliLatticeOfEveryMesh, is_a_printable_solid) {
   const nlohmann::json report = lattice(input, stl, "--size 100", folder);
   ASSERT_FALSE(report.is_null());
   expect_report_agrees(report, expect_printable_file(stl));
+  // Local repairs and unions of what still collides suffice for all of them: the whole-lattice
+  // wrap (slow, rounds every strut) stays the last resort.
+  EXPECT_EQ(report["wrapped"], false) << report["repairs"].dump();
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, CliLatticeOfEveryMesh,

@@ -148,6 +148,8 @@ struct LatticeCommand {
               {"strut_thickness_mm", lattice.strut_thickness},
               {"scale", factor},
               {"struts", r.struts},
+              {"autorefined", r.autorefined},
+              {"locally_wrapped", r.locally_wrapped},
               {"wrapped", r.wrapped},
               {"repairs", repairs},
               {"build_seconds", r.build_seconds},
