@@ -146,8 +146,10 @@ inline std::string check_extraction(std::string_view bytes) {
 
 // The lattice of the decoded mesh's bow tie mesh, with strut sizes from the bytes (0.02 to 0.5
 // of a quad): build_lattice may refuse (TopologyError: no valid solid), but what it returns
-// must pass the exact solid check again. Without the alpha-wrap last resort: CGAL's wrap of
-// thin struts takes from seconds to minutes, which would make each input a timeout.
+// must pass the exact solid check again. Without the alpha wraps (of the whole lattice, and of
+// the region around what still collides): CGAL's wrap of struts a fiftieth of a quad wide takes
+// minutes (the local wrap of tests/fuzz/corpus/lattice/timeout-local-wrap-of-thin-struts: over
+// 5 min under ASan), which would make each such input a timeout. The autorefinement runs.
 inline std::string check_lattice(std::string_view bytes) {
   QuadMeshDecoder decoder(bytes);
   Mesh quads;
@@ -158,6 +160,7 @@ inline std::string check_lattice(std::string_view bytes) {
   options.strut_thickness = 0.02 + decoder.next() / 255.0 * 0.48;
   options.narrow_faces = decoder.next() % 2 ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
   options.allow_wrap = false;
+  options.allow_local_wrap = false;
   LatticeResult result;
   try {
     result = build_lattice(extracted->bow_tie_mesh, options);
