@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/lattice_construction.h"
+#include "core/mesh_measures.h"
 #include "core/self_intersections.h"
 
 #include <CGAL/boost/graph/iterator.h>
@@ -37,21 +38,6 @@ constexpr double no_limit = std::numeric_limits<double>::infinity();
 constexpr double region_margin = 2.5;
 // A colliding side of a node is thinned by halves down to this fraction of its offset.
 constexpr double min_side_scale = 1.0 / 16;
-
-double triangle_area(const Mesh& triangles, Face f) {
-  const Halfedge h = triangles.halfedge(f);
-  const Point& a = triangles.point(triangles.source(h));
-  return std::sqrt(CGAL::cross_product(triangles.point(triangles.target(h)) - a,
-                                       triangles.point(triangles.target(triangles.next(h))) - a)
-                       .squared_length()) /
-         2;
-}
-
-double surface_area(const Mesh& triangles) {
-  double area = 0;
-  for (Face f : triangles.faces()) area += triangle_area(triangles, f);
-  return area;
-}
 
 // Reports a repair only when it changed something.
 void add_repair(std::vector<LatticeRepair>& repairs, const std::string& action, std::size_t count,
@@ -249,7 +235,7 @@ class LatticeBuilder {
       if (overlaps_any(near, face_box(solid, f))) {
         region.push_back(f);
         wrapped.push_back(grown(face_box(solid, f), alpha));
-        area += triangle_area(solid, f);
+        area += face_area(solid, f);
       }
     if (!(area / (alpha * alpha) <= max_wrap_cells)) return;
     tell(left + ": wrapping the region around them (" + std::to_string(region.size()) + " triangles, alpha " +

@@ -1,6 +1,7 @@
 #include "core/print_estimate.h"
 
 #include "core/errors.h"
+#include "core/mesh_measures.h"
 #include "core/slicer.h"
 #include "io/write_mesh.h"
 
@@ -43,17 +44,8 @@ PrintEstimate estimate_print(const Mesh& mesh, const PrintEstimateOptions& optio
   }
   PrintEstimate estimate;
   estimate.closed = CGAL::is_closed(mesh);
-  // Volume from the divergence theorem over a fan triangulation: sum of signed tetrahedra.
-  for (Face f : mesh.faces()) {
-    const Halfedge h0 = mesh.halfedge(f);
-    const Point& a = mesh.point(mesh.source(h0));
-    for (Halfedge h = mesh.next(h0); mesh.target(h) != mesh.source(h0); h = mesh.next(h)) {
-      const Point &b = mesh.point(mesh.source(h)), &c = mesh.point(mesh.target(h));
-      const Vector ab = b - a, ac = c - a;
-      estimate.volume_mm3 += CGAL::scalar_product(a - CGAL::ORIGIN, CGAL::cross_product(b - CGAL::ORIGIN, c - CGAL::ORIGIN)) / 6;
-      estimate.area_mm2 += std::sqrt(CGAL::cross_product(ab, ac).squared_length()) / 2;
-    }
-  }
+  estimate.volume_mm3 = signed_volume(mesh);
+  estimate.area_mm2 = surface_area(mesh);
   const double radius = options.filament_diameter / 2;
   estimate.filament_mm = estimate.volume_mm3 / (std::numbers::pi * radius * radius);
   estimate.mass_g = estimate.volume_mm3 / 1000 * options.density;

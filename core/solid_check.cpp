@@ -2,6 +2,7 @@
 // self-intersection, orientation and volume-bounding tests are exact on the stored doubles.
 #include "core/solid_check.h"
 
+#include "core/mesh_measures.h"
 #include "core/self_intersections.h"
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -18,9 +19,6 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace {
 
-using ComponentMap = boost::iterator_property_map<std::vector<std::size_t>::iterator,
-                                                  boost::property_map<Mesh, boost::face_index_t>::const_type>;
-
 // A vertex is non-manifold when its halfedges form more than one umbrella (PMP's
 // is_non_manifold_vertex does the same per vertex but costs O(n) each).
 bool has_non_manifold_vertex(const Mesh& mesh) {
@@ -36,21 +34,6 @@ bool has_non_manifold_vertex(const Mesh& mesh) {
     if (umbrella != incoming[v]) return true;
   }
   return false;
-}
-
-// Six times the signed volume of the tetrahedron (origin, triangle), summed per component.
-std::vector<double> component_volumes(const Mesh& mesh, const ComponentMap& component,
-                                      std::size_t components) {
-  std::vector<double> volumes(components, 0.0);
-  for (Face f : mesh.faces()) {
-    const Halfedge h = mesh.halfedge(f);
-    const Point& a = mesh.point(mesh.source(h));
-    const Point& b = mesh.point(mesh.target(h));
-    const Point& c = mesh.point(mesh.target(mesh.next(h)));
-    const Vector va = a - CGAL::ORIGIN, vb = b - CGAL::ORIGIN, vc = c - CGAL::ORIGIN;
-    volumes[component[f]] += CGAL::scalar_product(va, CGAL::cross_product(vb, vc)) / 6.0;
-  }
-  return volumes;
 }
 
 // Every shell faces away from the material: outward when it is not nested in another shell,
@@ -86,8 +69,7 @@ SolidCheck check_solid(const Mesh& mesh, const SolidCheckOptions& options) {
   std::vector<std::size_t> component_of(mesh.num_faces(), 0);
   const auto component = boost::make_iterator_property_map(component_of.begin(), get(boost::face_index, mesh));
   check.components = PMP::connected_components(mesh, component);
-  const std::vector<double> volumes = component_volumes(mesh, component, check.components);
-  for (double v : volumes) check.volume += v;
+  check.volume = signed_volume(mesh);
 
   if (check.triangles) {
     if (options.count_pairs) {

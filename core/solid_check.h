@@ -14,7 +14,7 @@ struct SolidCheck {
   bool manifold = false;           // valid halfedge structure, no non-manifold vertex
   bool self_intersecting = true;   // any two faces intersect (exact predicates)
   bool bounds_volume = false;      // PMP::does_bound_a_volume
-  bool outward_oriented = false;   // every closed component is outward oriented
+  bool outward_oriented = false;   // every shell faces away from the material (cavities inwards)
   std::size_t components = 0;
   std::size_t self_intersecting_pairs = 0;  // counted only when asked (count_pairs)
   double volume = 0;               // signed volume, positive when outward
