@@ -41,10 +41,8 @@ target_link_libraries(auxmesh_lib PUBLIC CGAL::CGAL nlohmann_json::nlohmann_json
   PkgConfig::LIB3MF PkgConfig::PUGIXML)
 # CGAL's 3MF code is compiled only where CGAL_LINKED_WITH_3MF is defined, and it defines
 # non-inline functions: so only in the one file that writes 3MF, without the shared PCH.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/write_3mf.cpp)
-  set_source_files_properties(io/write_3mf.cpp PROPERTIES
-    SKIP_PRECOMPILE_HEADERS ON COMPILE_DEFINITIONS CGAL_LINKED_WITH_3MF)
-endif()
+set_source_files_properties(io/write_3mf.cpp PROPERTIES
+  SKIP_PRECOMPILE_HEADERS ON COMPILE_DEFINITIONS CGAL_LINKED_WITH_3MF)
 # Surface_mesh with the filtered kernel is in nearly every file: compile it once.
 target_precompile_headers(auxmesh_lib PRIVATE core/mesh_types.h)
 

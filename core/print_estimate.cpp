@@ -3,12 +3,10 @@
 #include "core/errors.h"
 #include "core/mesh_measures.h"
 #include "core/slicer.h"
-#include "io/write_mesh.h"
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <random>
 
 namespace auxmesh {
 namespace {
@@ -53,17 +51,7 @@ PrintEstimate estimate_print(const Mesh& mesh, const PrintEstimateOptions& optio
     estimate.slicer_note = "slicer not asked for: geometric estimate only";
     return estimate;
   }
-  if (!prusa_slicer_available()) {
-    estimate.slicer_note = "prusa-slicer is not installed: geometric estimate only";
-    return estimate;
-  }
-  std::random_device seed;
-  const auto stl = std::filesystem::temp_directory_path() /
-                   ("auxmesh-estimate-" + std::to_string(seed()) + std::to_string(seed()) + ".stl");
-  write_mesh(fan_triangulated(mesh), stl);
-  estimate.slicer = slice_with_prusa_slicer(stl, options, estimate.slicer_note);
-  std::error_code ec;
-  std::filesystem::remove(stl, ec);
+  estimate.slicer = slice_with_prusa_slicer(fan_triangulated(mesh), options, estimate.slicer_note);
   return estimate;
 }
 

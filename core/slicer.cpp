@@ -1,5 +1,7 @@
 #include "core/slicer.h"
 
+#include "io/write_mesh.h"
+
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -63,14 +65,16 @@ std::optional<double> parse_slicer_duration(const std::string& text) {
   return any ? std::optional<double>(seconds) : std::nullopt;
 }
 
-std::optional<SlicerEstimate> slice_with_prusa_slicer(const std::filesystem::path& stl,
-                                                      const PrintEstimateOptions& options, std::string& note) {
+std::optional<SlicerEstimate> slice_with_prusa_slicer(const Mesh& triangles, const PrintEstimateOptions& options,
+                                                      std::string& note) {
   if (!prusa_slicer_available()) {
     note = "prusa-slicer is not installed: geometric estimate only";
     return std::nullopt;
   }
   TemporaryFolder folder;
   const auto config = folder.path / "auxmesh.ini", gcode = folder.path / "out.gcode", log = folder.path / "log.txt";
+  const auto stl = folder.path / "model.stl";
+  write_mesh(triangles, stl);
   {
     // The paper's comparison: no supports, no infill; no skirt or brim so only the part counts.
     std::ofstream ini(config);
@@ -82,10 +86,10 @@ std::optional<SlicerEstimate> slice_with_prusa_slicer(const std::filesystem::pat
   }
   const std::string command = "prusa-slicer --export-gcode --load " + shell_quote(config.string()) +
                               " --center 500,500 -o " + shell_quote(gcode.string()) + " " +
-                              shell_quote(std::filesystem::absolute(stl).string()) + " > " +
+                              shell_quote(stl.string()) + " > " +
                               shell_quote(log.string()) + " 2>&1";
   if (std::system(command.c_str()) != 0 || !std::filesystem::exists(gcode)) {
-    note = "prusa-slicer failed on " + stl.filename().string() + ": geometric estimate only";
+    note = "prusa-slicer failed to slice the mesh: geometric estimate only";
     return std::nullopt;
   }
   SlicerEstimate estimate;

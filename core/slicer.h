@@ -1,4 +1,4 @@
-// Runs PrusaSlicer (Debian package prusa-slicer) on an STL file and reads its estimate from the
+// Runs PrusaSlicer (Debian package prusa-slicer) on a triangle mesh and reads its estimate from the
 // G-code comments ("; estimated printing time (normal mode) = 1h 2m 3s", "; filament used [mm]").
 #pragma once
 
@@ -13,10 +13,11 @@ namespace auxmesh {
 // True when `prusa-slicer` is found on the PATH.
 bool prusa_slicer_available();
 
-// Slices `stl` with no supports, no infill, no skirt or brim, on a 1 m bed (so any model fits).
-// Returns nothing, and sets `note`, when the slicer is absent or fails.
-std::optional<SlicerEstimate> slice_with_prusa_slicer(const std::filesystem::path& stl,
-                                                      const PrintEstimateOptions& options, std::string& note);
+// Slices `triangles` (written as STL to a temporary folder) with no supports, no infill, no skirt
+// or brim, on a 1 m bed (so any model fits). Returns nothing, and sets `note`, when the slicer
+// is absent or fails.
+std::optional<SlicerEstimate> slice_with_prusa_slicer(const Mesh& triangles, const PrintEstimateOptions& options,
+                                                      std::string& note);
 
 // Parses "1d 2h 3m 4s" (any subset) into seconds; nullopt if malformed.
 std::optional<double> parse_slicer_duration(const std::string& text);

@@ -147,7 +147,7 @@ void write_mesh(const Mesh& mesh, const std::filesystem::path& file, const Write
   }
   if (format == MeshFormat::unknown)
     throw InvalidInputError(target + ": cannot write '" + lowercase_extension(file) +
-                            "' files (auxmesh writes .obj, .off, .ply and .stl files)");
+                            "' files (auxmesh writes .obj, .off, .ply, .stl and .3mf files)");
   const PolygonSoup soup = polygon_soup_of(mesh);
   if (format == MeshFormat::stl)
     for (std::size_t f = 0; f < soup.faces.size(); ++f)

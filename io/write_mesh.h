@@ -1,6 +1,6 @@
-// Writers: OBJ, OFF, PLY, 3MF (triangle meshes, one object per connected part) (faces coloured by prop::face_kind when present: bow ties red,
+// Writers: OBJ, OFF, PLY (faces coloured by prop::face_kind when present: bow ties red,
 // internal bow ties green, gaps grey), STL (binary by default, ASCII on request; triangle
-// meshes only). Every file is written atomically: to a temporary file in the same folder, then
+// meshes only), 3MF (triangle meshes, one object per connected part). Every file is written atomically: to a temporary file in the same folder, then
 // renamed over the target, so an existing file is only replaced by a complete one.
 // Errors: InvalidInputError for an unknown extension or a non-triangle mesh to STL, IOError
 // when the folder is missing or the write fails (and then nothing is left behind).

@@ -88,7 +88,6 @@ inline Mesh bow_tie_patch(int K, int H, double side) {
 inline Mesh bow_tie_tube(int K, int H, bool closed, double major_radius, double minor_radius) {
   const int W = 2 * K;
   std::vector<Polygon> polygons;
-  std::vector<std::array<long long, 3>> keys;
   const auto place = [&](double x, double y) {
     const double u = 2 * std::numbers::pi * x / W;
     if (!closed) return Point(minor_radius * std::cos(u), minor_radius * std::sin(u), y * major_radius / H);

@@ -140,4 +140,9 @@ inline CommandResult run_command(const std::string& command) {
   return result;
 }
 
+// Whether a program (prusa-slicer, admesh, unzip) is on the PATH.
+inline bool tool_installed(const std::string& program) {
+  return run_command("command -v " + program + " >/dev/null").exit_code == 0;
+}
+
 }  // namespace auxmesh::mesh_testing

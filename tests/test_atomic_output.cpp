@@ -151,10 +151,10 @@ std::string lattice(const std::filesystem::path& in, const std::filesystem::path
 }
 
 // The bytes of a 3MF package's model, without the UUIDs lib3mf draws at random for every
-// object (CGAL's write_3MF gives no way to set them), or empty when unzip is missing.
+// object (CGAL's write_3MF gives no way to set them).
 std::string model_of_3mf(const std::filesystem::path& file) {
   const auto unzipped = run_command("unzip -p " + quoted(file) + " 3D/3dmodel.model");
-  if (unzipped.exit_code != 0) return {};
+  EXPECT_EQ(unzipped.exit_code, 0) << unzipped.output;
   return std::regex_replace(unzipped.output, std::regex(R"(p:UUID="[-0-9a-f]+")"), "p:UUID");
 }
 

@@ -18,11 +18,10 @@ namespace {
 using mesh_testing::file_bytes;
 using mesh_testing::run_command;
 using mesh_testing::ScratchFolder;
+using mesh_testing::tool_installed;
 
 const std::string binary = AUXMESH_BINARY;
 const std::filesystem::path models = AUXMESH_MODELS_DIR;
-
-bool installed(const std::string& program) { return run_command("command -v " + program + " >/dev/null").exit_code == 0; }
 
 // The number after "key = " (prusa-slicer --info) or "key : " (admesh) in text, or -1.
 double reported(const std::string& text, const std::string& key) {
@@ -39,14 +38,14 @@ SolidCheck expect_printable_file(const std::filesystem::path& file) {
   const SolidCheck check = check_solid(build_checked_mesh(read_polygon_soup(file), file.string(), any_polygons));
   test::expect_printable(check);
   if (file.extension() != ".stl") return check;
-  if (installed("prusa-slicer")) {
+  if (tool_installed("prusa-slicer")) {
     const auto info = run_command("prusa-slicer --info '" + file.string() + "' 2>/dev/null");
     EXPECT_EQ(info.exit_code, 0) << info.output;
     EXPECT_NE(info.output.find("manifold = yes"), std::string::npos) << info.output;
     for (const char* repair : {"edges_fixed", "facets_removed", "facets_reversed", "backwards_edges"})
       EXPECT_LE(reported(info.output, repair), 0) << repair << " in\n" << info.output;  // absent (-1) or 0
   }
-  if (installed("admesh")) {
+  if (tool_installed("admesh")) {
     const auto admesh = run_command("admesh '" + file.string() + "'");
     EXPECT_EQ(admesh.exit_code, 0) << admesh.output;
     EXPECT_EQ(reported(admesh.output, "Number of parts"), double(check.components)) << admesh.output;
@@ -148,7 +147,7 @@ TEST(CliLattice, bow_tie_mesh_from_extract_is_taken_as_it_is) {
   EXPECT_EQ(report["scale"], 2.0);
   EXPECT_EQ(report["struts"], 3 * 896);  // 896 hexagons on a closed mesh: 6 * 896 / 2 edges
   EXPECT_EQ(file_bytes(out).substr(0, 2), "PK");  // a zip package
-  if (installed("prusa-slicer")) {
+  if (tool_installed("prusa-slicer")) {
     EXPECT_NE(run_command("prusa-slicer --info '" + out.string() + "'").output.find("manifold = yes"), std::string::npos);
   }
 }
@@ -170,7 +169,7 @@ TEST(CliLattice, writes_ascii_stl_obj_off_and_ply) {
 // slices to 0.96 of the solid goblet's time and 0.25 of its filament; smaller goblets take longer
 // as lattices (1.2x at 60 mm: many short perimeters), so the size matters here.
 TEST(CliEstimate, lattice_takes_less_time_and_filament_than_the_original) {
-  if (!installed("prusa-slicer")) GTEST_SKIP() << "prusa-slicer not installed: geometric estimate only";
+  if (!tool_installed("prusa-slicer")) GTEST_SKIP() << "prusa-slicer not installed: geometric estimate only";
   ScratchFolder folder;
   const auto report = folder.file("e.json");
   const auto goblet = folder.file("goblet.obj"), goblet_lattice = folder.file("goblet_lattice.stl");

@@ -96,7 +96,7 @@ TEST(CliSheet, curved_svg_outline_to_an_stl_that_admesh_and_prusaslicer_accept) 
   EXPECT_EQ(r["grade"], "radial");
   EXPECT_LT(r["min_cell_mm"].get<double>(), r["max_cell_mm"].get<double>());
 
-  if (std::filesystem::exists("/usr/bin/admesh")) {
+  if (mesh_testing::tool_installed("admesh")) {
     auto admesh = run_command("admesh '" + stl.string() + "'");
     ASSERT_EQ(admesh.exit_code, 0) << admesh.output;
     EXPECT_EQ(number_after(admesh.output, "Number of parts"), 1) << admesh.output;
@@ -106,7 +106,7 @@ TEST(CliSheet, curved_svg_outline_to_an_stl_that_admesh_and_prusaslicer_accept) 
     EXPECT_EQ(number_after(admesh.output, "Backwards edges"), 0) << admesh.output;
     EXPECT_NEAR(number_after(admesh.output, "Volume"), r["volume_mm3"].get<double>(), 1e-3 * r["volume_mm3"].get<double>());
   }
-  if (std::filesystem::exists("/usr/bin/prusa-slicer")) {
+  if (mesh_testing::tool_installed("prusa-slicer")) {
     auto info = run_command("prusa-slicer --info '" + stl.string() + "'");
     ASSERT_EQ(info.exit_code, 0) << info.output;
     EXPECT_NE(info.output.find("manifold = yes"), std::string::npos) << info.output;
@@ -119,7 +119,7 @@ TEST(CliSheet, writes_3mf_that_prusaslicer_reads_as_one_manifold_part) {
   SheetRun run = run_sheet(folder, "sheet.3mf", "--width 41 --height 31");
   ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
   ASSERT_GT(std::filesystem::file_size(run.output), 0u);
-  if (!std::filesystem::exists("/usr/bin/prusa-slicer")) GTEST_SKIP() << "PrusaSlicer is not installed";
+  if (!mesh_testing::tool_installed("prusa-slicer")) GTEST_SKIP() << "PrusaSlicer is not installed";
   auto info = run_command("prusa-slicer --info '" + run.output.string() + "'");
   ASSERT_EQ(info.exit_code, 0) << info.output;
   EXPECT_NE(info.output.find("manifold = yes"), std::string::npos) << info.output;
@@ -128,8 +128,6 @@ TEST(CliSheet, writes_3mf_that_prusaslicer_reads_as_one_manifold_part) {
 }
 
 TEST(CliSheet, estimate_works_on_the_sheet) {
-  if (run_command(std::string(AUXMESH_BINARY) + " --help").output.find("estimate") == std::string::npos)
-    GTEST_SKIP() << "this build has no `auxmesh estimate`";
   ScratchFolder folder;
   auto stl = folder.file("sheet.stl");
   ASSERT_EQ(run_command(sheet("-o '" + stl.string() + "' --width 41 --height 31")).exit_code, 0);

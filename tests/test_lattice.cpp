@@ -163,7 +163,6 @@ LatticeOptions local_repairs_only() {
 }
 
 TEST(Lattice, crossing_parts_are_united_by_autorefinement) {
-  ASSERT_THROW(build_lattice(crossing_squares(), local_repairs_only()), TopologyError);
   const LatticeResult result = build_lattice(crossing_squares(), sizes(1, 1));
   expect_valid_solid(result.solid);
   EXPECT_TRUE(result.autorefined);

@@ -35,8 +35,10 @@ TEST(Write3mf, slicer_reads_back_the_parts) {
   const std::string bytes = mesh_testing::file_bytes(file);
   ASSERT_GE(bytes.size(), 4u);
   EXPECT_EQ(bytes.substr(0, 2), "PK");  // a zip package
+  if (!mesh_testing::tool_installed("prusa-slicer"))
+    GTEST_SKIP() << "prusa-slicer not installed: package written but not read back";
   const auto info = run_command("prusa-slicer --info '" + file.string() + "' 2>/dev/null");
-  if (info.exit_code != 0) GTEST_SKIP() << "prusa-slicer not installed: package written but not read back";
+  ASSERT_EQ(info.exit_code, 0) << info.output;
   // PrusaSlicer reports each object of the package: both boxes, each closed, 24 mm^3.
   auto count = [&](const std::string& what) {
     std::size_t n = 0;

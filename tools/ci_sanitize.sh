@@ -3,7 +3,8 @@
 # the fuzz targets with clang, AddressSanitizer and UndefinedBehaviorSanitizer (tests/fuzz/
 # CMakeLists.txt), then runs every unit test and each fuzz target for AUXMESH_FUZZ_SECONDS
 # (default 30). Any sanitizer report, leak, fuzzer crash or failing test fails the stage.
-#   bash tools/ci_sanitize.sh            build in build-sanitize, run everything
+#   bash tools/ci_sanitize.sh            build in build-sanitize, run everything (needs what
+#                                        `bash tools/dev.sh test` installs: clang, libclang-rt-14-dev)
 #   AUXMESH_FUZZ_SECONDS=600 bash tools/ci_sanitize.sh    fuzz longer
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -77,7 +77,7 @@ struct EstimateCommand {
       const SlicerEstimate& os = b ? *b->slicer : empty;
       row("print time (PrusaSlicer)", a.slicer->print_seconds / 60, os.print_seconds / 60, "min");
       row("filament (PrusaSlicer)", a.slicer->filament_mm, os.filament_mm, "mm ");
-      row("filament (PrusaSlicer)", a.slicer->filament_g, os.filament_g, "g  ");
+      row("mass (PrusaSlicer)", a.slicer->filament_g, os.filament_g, "g  ");
       std::printf("  (PrusaSlicer: no supports, no infill, %.2f mm layers, %.2f mm nozzle; print time %s)\n",
                   options.layer_height, options.nozzle_diameter, minutes(a.slicer->print_seconds).c_str());
     } else {

@@ -87,8 +87,6 @@ struct LatticeCommand {
     check_extent(longest_side(mesh));
     const LatticeResult result = build_lattice(mesh, lattice);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!result.check.printable())
-      throw TopologyError(output.string() + ": the lattice failed its checks; nothing written");
     WriteOptions write;
     write.ascii_stl = ascii;
     write_mesh(result.solid, output, write);

@@ -6,7 +6,6 @@
 #include "core/solid_check.h"
 #include "io/read_mesh_format.h"
 #include "io/read_svg_outline.h"
-#include "io/write_3mf.h"
 #include "io/write_mesh.h"
 #include "io/write_svg.h"
 #include "tools/cli_common.h"
@@ -116,7 +115,6 @@ void run_sheet(SheetArguments& arguments) {
     throw TopologyError(arguments.output + ": not written: the extruded sheet failed the solid check (see the report)");
   std::string extension = lowercase_extension(arguments.output);
   if (extension == ".svg") write_svg(sheet.region, arguments.output);
-  else if (extension == ".3mf") write_3mf(sheet.solid, arguments.output);
   else auxmesh::write_mesh(sheet.solid, std::filesystem::path(arguments.output));
   std::cout << arguments.output << ": " << sheet.bow_ties << " bow ties, " << sheet.internal_bow_ties
             << " internal bow ties, porosity " << sheet.porosity << ", " << sheet.solid.number_of_faces()

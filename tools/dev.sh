@@ -12,7 +12,7 @@ PACKAGES=(cmake g++ ninja-build ccache pkg-config
   libcli11-dev nlohmann-json3-dev lib3mf-dev libzip-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
-  admesh prusa-slicer)
+  admesh prusa-slicer unzip)
 
 install_deps() {
   local missing=()
