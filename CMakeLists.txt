@@ -20,6 +20,7 @@ find_package(Boost REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
 pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
@@ -34,7 +35,7 @@ if(AUXMESH_SANITIZE)
 endif()
 
 # One static library per stage of the pipeline, linked along the arrows
-#   mesh <- io,  mesh <- extract <- lattice,  extract <- sheet,  io <- estimate.
+#   mesh <- io,  mesh <- extract <- lattice,  extract <- sheet,  io <- estimate,  mesh <- remesh.
 # A stage's headers are reachable only through an include folder of its own in the build tree,
 # so that a file including a stage its library does not link to fails to compile.
 # Links ROOT/FOLDER to the source FOLDER, so that ROOT as an include folder reaches "FOLDER/...".
@@ -70,14 +71,16 @@ auxmesh_stage(extract core/extract mesh)
 auxmesh_stage(lattice core/lattice extract)
 auxmesh_stage(sheet core/sheet extract)
 auxmesh_stage(estimate core/estimate io)
+auxmesh_stage(remesh core/remesh mesh)
 target_link_libraries(auxmesh_io PRIVATE PkgConfig::LIB3MF PkgConfig::PUGIXML)
+target_link_libraries(auxmesh_remesh PRIVATE Eigen3::Eigen)
 # CGAL's 3MF code is compiled only where CGAL_LINKED_WITH_3MF is defined, and it defines
 # non-inline functions: so only in the one file that writes 3MF, without the shared PCH.
 set_source_files_properties(io/write_3mf.cpp PROPERTIES
   SKIP_PRECOMPILE_HEADERS ON COMPILE_DEFINITIONS CGAL_LINKED_WITH_3MF)
 # Every stage, for the command, the tests, the benchmark and the fuzz targets.
 add_library(auxmesh_lib INTERFACE)
-target_link_libraries(auxmesh_lib INTERFACE auxmesh_lattice auxmesh_sheet auxmesh_estimate
+target_link_libraries(auxmesh_lib INTERFACE auxmesh_lattice auxmesh_sheet auxmesh_estimate auxmesh_remesh
   nlohmann_json::nlohmann_json)
 # The command's and the tests' own headers ("tools/...", "tests/...").
 auxmesh_include_link(${CMAKE_CURRENT_BINARY_DIR}/include/programs tools)

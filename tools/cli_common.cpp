@@ -1,11 +1,13 @@
 #include "tools/cli_common.h"
 
 #include "core/mesh/errors.h"
+#include "core/mesh/mesh_measures.h"
 #include "io/read_mesh.h"
 #include "io/write_mesh.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -21,6 +23,7 @@ std::string with_flags(const std::string& library_message) {
       {"angle_deg", "--angle"},
       {"aspect", "--aspect"},
       {"border_mm", "--border"},
+      {"cell", "--cell"},
       {"cell_end_mm", "--cell-end"},
       {"cell_mm", "--cell"},
       {"chord_tolerance_mm", "--chord-tolerance"},
@@ -31,8 +34,11 @@ std::string with_flags(const std::string& library_message) {
       {"layer_height", "--layer-height"},
       {"opposite_attraction", "--opposite-attraction"},
       {"pair_face", "--pair-face"},
+      {"quads", "--quads"},
+      {"relaxation_sweeps", "--relaxation-sweeps"},
       {"restarts", "--restarts"},
       {"shared_attraction", "--shared-attraction"},
+      {"sharp_angle_deg", "--sharp-angle"},
       {"start_face", "--start-face"},
       {"strut_thickness", "--strut-thickness"},
       {"strut_width", "--strut-width"},
@@ -53,6 +59,74 @@ std::string with_flags(const std::string& library_message) {
     at = close + 1;
   }
   return text.append(library_message, at);
+}
+
+namespace {
+nlohmann::json topology_json(const TopologyStats& t) {
+  return {{"euler_characteristic", t.euler_characteristic},
+          {"components", t.components},
+          {"boundary_loops", t.boundary_loops},
+          {"faces", t.faces},
+          {"vertices", t.vertices}};
+}
+}  // namespace
+
+nlohmann::json remesh_report(const RemeshResult& r, double scale) {
+  return {{"quads", r.quads.number_of_faces()},
+          {"vertices", r.quads.number_of_vertices()},
+          {"irregular_vertices", r.irregular_vertices},
+          {"regular_fraction", r.regular_fraction},
+          {"cell_mm", r.cell},
+          {"edge_length_mm",
+           {{"target", r.target_edge},
+            {"mean", r.edge_length.mean},
+            {"min", r.edge_length.min},
+            {"max", r.edge_length.max}}},
+          {"hausdorff_mm", r.hausdorff},
+          {"mean_distance_mm", r.mean_distance},
+          {"unpaired_triangles", r.unpaired_triangles},
+          {"folded_faces", r.folded_faces},
+          {"rotated_edges", r.rotated_edges},
+          {"sharp_edges", r.sharp_edges},
+          {"small_components", r.small_components},
+          {"input", topology_json(r.input_topology)},
+          {"output", topology_json(r.output_topology)},
+          {"euler_characteristic", {r.input_topology.euler_characteristic, r.output_topology.euler_characteristic}},
+          {"components", {r.input_topology.components, r.output_topology.components}},
+          {"boundary_loops", {r.input_topology.boundary_loops, r.output_topology.boundary_loops}},
+          {"scale", scale},
+          {"seconds", r.seconds}};
+}
+
+void print_remesh_table(std::FILE* out, const std::string& name, const RemeshResult& r, double scale) {
+  std::fprintf(out, "%s: remeshed to %zu quads (cell %.3g mm at scale %g), %.2f s\n", name.c_str(),
+               std::size_t(r.quads.number_of_faces()), r.cell, scale, r.seconds);
+  std::fprintf(out, "  irregular vertices %zu of %zu (regular %.1f%%), %zu lone triangles split in three\n",
+               r.irregular_vertices, std::size_t(r.quads.number_of_vertices()), 100 * r.regular_fraction,
+               r.unpaired_triangles);
+  std::fprintf(out, "  edge length mean %.3g mm (target %.3g, min %.3g, max %.3g); Hausdorff %.3g mm, mean %.3g mm\n",
+               r.edge_length.mean, r.target_edge, r.edge_length.min, r.edge_length.max, r.hausdorff, r.mean_distance);
+  std::fprintf(out, "  topology kept: Euler characteristic %ld, %zu component(s), %zu boundary loop(s)",
+               r.output_topology.euler_characteristic, r.output_topology.components, r.output_topology.boundary_loops);
+  if (r.small_components) std::fprintf(out, "; %zu component(s) smaller than a cell", r.small_components);
+  if (r.folded_faces) std::fprintf(out, "; %zu quad(s) folded against the input", r.folded_faces);
+  std::fprintf(out, "\n");
+}
+
+void check_size_and_scale(std::optional<double> size, std::optional<double> scale) {
+  if (size && !(*size > 0 && std::isfinite(*size))) throw InvalidInputError("--size must be a positive number of mm");
+  if (scale && !(*scale > 0 && std::isfinite(*scale))) throw InvalidInputError("--scale must be a positive factor");
+}
+
+double scale_mesh(Mesh& mesh, std::optional<double> size, std::optional<double> scale) {
+  double factor = scale.value_or(1.0);
+  if (size) {
+    const double longest = longest_side(mesh);
+    if (!(longest > 0)) throw InvalidInputError("--size: the model has no extent to scale");
+    factor = *size / longest;
+  }
+  if (factor != 1.0) scale_about_origin(mesh, factor);
+  return factor;
 }
 
 Mesh load_mesh(const std::filesystem::path& file, const MeshCheckOptions& options) {

@@ -4,12 +4,15 @@
 
 #include "core/extract/extract_bow_ties.h"
 #include "core/mesh/mesh_check.h"
+#include "core/remesh/remesh_to_quads.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 namespace auxmesh::cli {
@@ -32,9 +35,20 @@ void check_output_folder(const std::filesystem::path& file);
 nlohmann::json extraction_report(const ExtractResult& result);
 void print_extraction_table(std::ostream& out, const std::string& name, const ExtractResult& result);
 
+// The remeshing keys of every report, lengths in mm at the print size (`scale` applied).
+nlohmann::json remesh_report(const RemeshResult& result, double scale);
+void print_remesh_table(std::FILE* out, const std::string& name, const RemeshResult& result, double scale);
+
 // The library names options by their fields, in backquotes (`shared_attraction`): this puts the
 // command line's flag for each (--shared-attraction) in their place, for the user.
 std::string with_flags(const std::string& library_message);
+
+// Refuses a --size or --scale that is not a positive finite number.
+void check_size_and_scale(std::optional<double> size, std::optional<double> scale);
+
+// Scales `mesh` about the origin so that its longest bounding-box side is `size`, or by `scale`
+// (neither: unchanged); returns the factor.
+double scale_mesh(Mesh& mesh, std::optional<double> size, std::optional<double> scale);
 
 // Writes a JSON report atomically.
 void write_report(const std::filesystem::path& file, const nlohmann::json& report);

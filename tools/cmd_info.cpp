@@ -3,10 +3,13 @@
 #include "core/mesh/errors.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/mesh_topology.h"
+#include "core/remesh/quad_mesh_quality.h"
+#include "core/remesh/surface_distance.h"
 #include "io/read_mesh.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -18,6 +21,7 @@ namespace {
 struct InfoArguments {
   std::string input;
   bool allow_non_quads = false;
+  std::string distance_to;  // a surface to measure the distance to (e.g. what was remeshed)
 };
 
 std::string face_size_name(std::size_t corners, std::size_t count) {
@@ -64,6 +68,18 @@ void run_info(const InfoArguments& arguments) {
             << "Euler characteristic: " << stats.euler_characteristic << "\n"
             << "genus: " << stats.genus << "\n"
             << "auxmesh extract can process it" << (arguments.allow_non_quads ? " with --allow-non-quads" : "") << "\n";
+  const QuadMeshQuality quality = measure_quad_mesh(mesh);
+  std::printf("irregular vertices: %zu (regular fraction %.4f)\nedge length: mean %g, min %g, max %g\n",
+              quality.irregular_vertices, quality.regular_fraction, quality.edge_mean, quality.edge_min,
+              quality.edge_max);
+  std::printf("non-convex faces: %zu; corners %.1f to %.1f degrees\n", quality.non_convex_faces,
+              quality.smallest_corner_deg, quality.largest_corner_deg);
+  if (!arguments.distance_to.empty()) {
+    const Mesh reference = load_mesh(arguments.distance_to, {.allow_non_quads = true, .require_quads = false});
+    const SurfaceDistance d = surface_distance(mesh, reference, quality.edge_mean / 4);
+    std::printf("distance to %s: Hausdorff %g, mean %g\nfaces turned against it: %zu\n", arguments.distance_to.c_str(),
+                d.hausdorff, d.mean, d.faces_against);
+  }
 }
 
 void add_info(CLI::App& app) {
@@ -73,6 +89,8 @@ void add_info(CLI::App& app) {
   info->add_option("IN", arguments->input, "mesh file (.obj, .off, .ply, .stl)")->required();
   info->add_flag("--allow-non-quads", arguments->allow_non_quads,
                  "accept faces that are not quads (as `auxmesh extract --allow-non-quads` does)");
+  info->add_option("--distance-to", arguments->distance_to,
+                   "also print the two-sided Hausdorff and mean distance to this surface (e.g. the mesh remeshed)");
   info->callback([arguments] { run_info(*arguments); });
 }
 

@@ -36,18 +36,6 @@ Route route_of(const PolygonSoup& soup, std::size_t non_quads) {
   return Route::as_is;
 }
 
-// Scales `mesh` about the origin so that its longest bounding-box side is `size`, or by `scale`.
-double scale_mesh(Mesh& mesh, std::optional<double> size, std::optional<double> scale) {
-  double factor = scale.value_or(1.0);
-  if (size) {
-    const double longest = longest_side(mesh);
-    if (!(longest > 0)) throw InvalidInputError("--size: the model has no extent to scale");
-    factor = *size / longest;
-  }
-  if (factor != 1.0) scale_about_origin(mesh, factor);
-  return factor;
-}
-
 struct LatticeCommand {
   std::filesystem::path input, output, report;
   ExtractOptions extract;
@@ -61,8 +49,7 @@ struct LatticeCommand {
   void run() {
     check_output_path(input, output, {".stl", ".3mf", ".obj", ".off", ".ply"});
     if (!report.empty()) check_output_path(input, report, {".json"});
-    if (size && !(*size > 0 && std::isfinite(*size))) throw InvalidInputError("--size must be a positive number of mm");
-    if (scale && !(*scale > 0 && std::isfinite(*scale))) throw InvalidInputError("--scale must be a positive factor");
+    check_size_and_scale(size, scale);
     lattice.narrow_faces = narrow == "clamp" ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
     if (isatty(STDERR_FILENO))
       lattice.progress = [](const std::string& stage) { std::cerr << "  ... " << stage << "\n"; };

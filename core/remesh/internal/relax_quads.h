@@ -1,0 +1,32 @@
+// Tangential relaxation of a quad mesh on the surface it approximates: each free vertex moves
+// towards the mean of its faces' centres, within its tangent plane, then onto the surface. A
+// move is kept only if every face around the vertex stays convex, does not turn (further) against
+// the surface's normal, and its sharpest corner gets no sharper than it was (or than 30 degrees).
+#pragma once
+
+#include "core/mesh/mesh_types.h"
+#include "core/remesh/internal/surface_projection.h"
+
+#include <vector>
+
+namespace auxmesh::internal {
+
+/// \pre `quads` is a valid polygon mesh without removed elements; `fixed` per vertex index
+///      (boundary vertices are never moved).
+void relax_quads(Mesh& quads, const std::vector<bool>& fixed, const SurfaceProjection& surface, double edge_length,
+                 int sweeps);
+
+struct FaceShape {
+  bool convex = true;     // in the plane of its Newell normal, turning the normal's way at every corner
+  double sharpest = 180;  // smallest corner angle, degrees
+  Vector normal;          // Newell normal (length: twice the projected area)
+};
+FaceShape shape_of_polygon(const std::vector<Point>& corners);
+
+/// The mean of the points.
+Point mean_point(const std::vector<Point>& points);
+
+/// Whether the face is convex in the plane of its Newell normal, with that normal's orientation.
+bool is_convex_face(const Mesh& mesh, Face f);
+
+}  // namespace auxmesh::internal

@@ -1,0 +1,155 @@
+#include "core/remesh/remesh_to_quads.h"
+
+#include "core/mesh/errors.h"
+#include "core/mesh/mesh_check.h"
+#include "core/mesh/mesh_measures.h"
+#include "core/remesh/internal/cross_field.h"
+#include "core/remesh/internal/pair_triangles.h"
+#include "core/remesh/internal/relax_quads.h"
+#include "core/remesh/internal/rotate_quad_edges.h"
+#include "core/remesh/internal/split_to_quads.h"
+#include "core/remesh/internal/surface_projection.h"
+#include "core/remesh/internal/triangulate.h"
+#include "core/remesh/quad_mesh_quality.h"
+#include "core/remesh/surface_distance.h"
+
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace auxmesh {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+void check_options(const RemeshOptions& o) {
+  if (o.cell.has_value() == o.quads.has_value())
+    throw InvalidOptionError("cell", "give either `cell` (the bow tie width) or `quads` (about how many), not " +
+                                         std::string(o.cell ? "both" : "neither"));
+  if (o.cell && !(*o.cell > 0 && std::isfinite(*o.cell)))
+    throw InvalidOptionError("cell", "`cell` must be a positive length");
+  if (o.quads && *o.quads == 0) throw InvalidOptionError("quads", "`quads` must be at least 1");
+  if (!(o.sharp_angle_deg > 0 && o.sharp_angle_deg <= 180))
+    throw InvalidOptionError("sharp_angle_deg", "`sharp_angle_deg` must lie in (0, 180]");
+  if (o.relaxation_sweeps < 0) throw InvalidOptionError("relaxation_sweeps", "`relaxation_sweeps` must be >= 0");
+}
+
+// Components of the input with less area than a cell's square: they are kept (the topology
+// must be), but can hold few quads and no open bow tie.
+std::size_t count_small_components(Mesh& triangles, double cell) {
+  auto component = triangles.add_property_map<Face, std::size_t>("f:remesh_component", 0).first;
+  const std::size_t count = PMP::connected_components(triangles, component);
+  std::vector<double> area(count, 0.0);
+  for (Face f : triangles.faces()) area[component[f]] += face_area(triangles, f);
+  triangles.remove_property_map(component);
+  return std::count_if(area.begin(), area.end(), [&](double a) { return a < cell * cell; });
+}
+
+// Each step's mesh is checked as an input would be; a refusal here is a bug of the construction.
+Mesh checked(const PolygonSoup& soup, const MeshCheckOptions& options) {
+  try {
+    return build_checked_mesh(soup, "remeshed mesh", options);
+  } catch (const InvalidInputError& e) {
+    throw TopologyError(std::string("remesh: ") + e.what() + " (a bug: the construction keeps a valid mesh)");
+  }
+}
+
+}  // namespace
+
+RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_options(options);
+  if (surface.number_of_faces() == 0) throw InvalidInputError("the mesh has no faces to remesh");
+  RemeshResult result;
+  result.input_topology = topology_stats(surface);
+
+  Mesh reference = surface;  // the surface new points are projected onto
+  reference.collect_garbage();
+  internal::triangulate_polygons(reference);
+  const double area = surface_area(reference);
+  if (!(area > 0)) throw InvalidInputError("the mesh has no area to remesh");
+  // A pair of equilateral triangles of side L split in four gives quads of side L/2 and area
+  // (sqrt(3)/8) L^2: so L is the cell (the bow tie is two quads wide).
+  const double edge = options.cell ? *options.cell : std::sqrt(8 * area / (std::sqrt(3.0) * double(*options.quads)));
+  result.cell = edge;
+  result.target_edge = edge / 2;
+  result.small_components = count_small_components(reference, edge);
+
+  // Isotropic triangles of side `edge`, boundary and sharp edges kept as polylines (their
+  // vertices are not relaxed along them: CGAL 5.5 then leaves needles where polylines meet).
+  Mesh triangles = reference;
+  auto constrained = triangles.add_property_map<Edge, bool>("e:remesh_feature", false).first;
+  PMP::detect_sharp_edges(triangles, options.sharp_angle_deg, constrained);
+  for (Edge e : triangles.edges()) {
+    if (constrained[e]) ++result.sharp_edges;
+    if (triangles.is_border(e)) constrained[e] = true;
+  }
+  PMP::isotropic_remeshing(
+      faces(triangles), edge, triangles,
+      CGAL::parameters::number_of_iterations(4).edge_is_constrained_map(constrained).number_of_relaxation_steps(2));
+  triangles.collect_garbage();
+  std::vector<bool> feature(triangles.number_of_edges(), false);
+  std::vector<bool> feature_point(triangles.number_of_vertices(), false);
+  for (Edge e : triangles.edges()) {
+    if (!constrained[e] && !triangles.is_border(e)) continue;
+    feature[e.idx()] = true;
+    feature_point[triangles.vertex(e, 0).idx()] = feature_point[triangles.vertex(e, 1).idx()] = true;
+  }
+
+  const internal::CrossField field = internal::smooth_cross_field(triangles, feature);
+  const internal::TrianglePairing pairing = internal::pair_triangles(triangles, field, feature, options.seed);
+  result.unpaired_triangles = pairing.unpaired_triangles;
+
+  std::vector<Point> points;
+  for (Vertex v : triangles.vertices()) points.push_back(triangles.point(v));
+  const auto is_feature_edge = [&](std::size_t a, std::size_t b) {
+    const auto [h, found] = CGAL::halfedge(Vertex(a), Vertex(b), triangles);
+    return found && feature[triangles.edge(h).idx()];
+  };
+  const internal::SurfaceProjection projection(reference);
+  // The pairs as a mesh, for the rotations that cancel singular vertices before the split.
+  std::vector<std::vector<std::size_t>> faces = pairing.faces;
+  {
+    PolygonSoup soup;
+    for (const Point& p : points) soup.points.push_back({p.x(), p.y(), p.z()});
+    soup.faces = std::move(faces);
+    Mesh paired = checked(soup, {.allow_non_quads = true, .require_quads = false});
+    result.rotated_edges = internal::rotate_quad_edges(paired, is_feature_edge);
+    faces.clear();
+    for (Face f : paired.faces()) {
+      auto& face = faces.emplace_back();
+      for (Vertex v : CGAL::vertices_around_face(paired.halfedge(f), paired)) face.push_back(v.idx());
+    }
+  }
+  internal::SplitQuads split =
+      internal::split_to_quads(points, faces, feature_point, is_feature_edge, projection, edge);
+  result.quads = checked(split.quads, {});
+  internal::relax_quads(result.quads, split.on_feature, projection, result.target_edge, options.relaxation_sweeps);
+
+  const QuadMeshQuality quality = measure_quad_mesh(result.quads);
+  result.edge_length = {quality.edge_mean, quality.edge_min, quality.edge_max};
+  result.irregular_vertices = quality.irregular_vertices;
+  result.regular_fraction = quality.regular_fraction;
+  result.output_topology = topology_stats(result.quads);
+  const TopologyStats& in = result.input_topology;
+  const TopologyStats& out = result.output_topology;
+  if (in.euler_characteristic != out.euler_characteristic || in.components != out.components ||
+      in.boundary_loops != out.boundary_loops)
+    throw TopologyError("remesh: the topology changed (a bug): Euler characteristic " +
+                        std::to_string(in.euler_characteristic) + " -> " + std::to_string(out.euler_characteristic) +
+                        ", components " + std::to_string(in.components) + " -> " + std::to_string(out.components) +
+                        ", boundary loops " + std::to_string(in.boundary_loops) + " -> " +
+                        std::to_string(out.boundary_loops));
+  const SurfaceDistance distance = surface_distance(result.quads, reference, result.target_edge / 4);
+  result.hausdorff = distance.hausdorff;
+  result.mean_distance = distance.mean;
+  result.folded_faces = distance.faces_against;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace auxmesh

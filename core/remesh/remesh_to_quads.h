@@ -1,0 +1,61 @@
+// Any valid surface -> a pure-quad mesh at a chosen cell size, following a smooth 4-direction
+// field (docs/remesh.md): isotropic triangles at twice the quad edge, paired into quads by a
+// matching weighted by the field, every face split into quads at its edge midpoints and centre,
+// and the result relaxed on the input surface. Valid by construction: each step keeps a
+// 2-manifold, oriented mesh with the input's topology, and the result is checked.
+#pragma once
+
+#include "core/mesh/mesh_topology.h"
+#include "core/mesh/mesh_types.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+namespace auxmesh {
+
+struct RemeshOptions {
+  // Exactly one of the two: the bow tie width in the mesh's units (quads about cell/2 on a
+  // side, as `sheet` lays out its grid), or about how many quads to make.
+  std::optional<double> cell;
+  std::optional<std::size_t> quads;
+  std::uint64_t seed = 1;       // breaks ties in the pairing: same seed, same mesh
+  double sharp_angle_deg = 60;  // dihedral angle above which an edge is a sharp feature kept as a quad edge
+  int relaxation_sweeps = 8;    // tangential smoothing of the quads on the input surface
+};
+
+struct EdgeLengthStats {
+  double mean = 0, min = 0, max = 0;
+};
+
+struct RemeshResult {
+  Mesh quads;              // valid, oriented, pure-quad 2-manifold with the input's topology
+  double cell = 0;         // the cell used (from options.quads when that was given)
+  double target_edge = 0;  // cell / 2
+  EdgeLengthStats edge_length;
+  std::size_t irregular_vertices = 0;  // interior valence != 4, boundary valence != 3 (corners: 2)
+  double regular_fraction = 0;
+  std::size_t unpaired_triangles = 0;  // each became three quads around a valence-3 vertex
+  std::size_t rotated_edges = 0;       // edge rotations that cancelled singular vertices
+  std::size_t sharp_edges = 0;         // input edges kept as features
+  double hausdorff = 0;                // two-sided, in the mesh's units
+  double mean_distance = 0;            // mean of the two one-sided mean distances
+  // Quads turned against the input's normal where they lie: folds CGAL's isotropic remeshing
+  // leaves on coarse, strongly curved inputs, which the relaxation could not undo.
+  std::size_t folded_faces = 0;
+  TopologyStats input_topology, output_topology;
+  std::size_t small_components = 0;  // input components with less area than one cell's square
+  double seconds = 0;
+};
+
+/// Remeshes `surface` as above.
+/// \pre `surface` is a valid, consistently oriented polygon Surface_mesh (build_checked_mesh with
+///      require_quads = false), any face sizes, open or closed, any genus and components.
+/// \throws InvalidOptionError naming cell or quads when neither or both are given, or the value is
+///         not positive and finite (cell) or zero (quads); InvalidInputError for a mesh without
+///         faces or area; TopologyError if the result would not be valid (a bug).
+/// \post `quads` passes build_checked_mesh with quads required, and its Euler characteristic,
+///       components and boundary loops equal the input's.
+RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options);
+
+}  // namespace auxmesh

@@ -1,0 +1,272 @@
+// remesh_to_quads on generated surfaces (sphere, torus, open disc and tube, genus 2, several
+// components, a component smaller than a cell) and on every triangle and quad-dominant mesh of
+// the shared data's manifest: pure quads, valid, the input's topology, no folded face, faces
+// the input's way, close to the input; deterministic per seed; bad options refused.
+#include "core/mesh/errors.h"
+#include "core/mesh/mesh_check.h"
+#include "core/mesh/mesh_measures.h"
+#include "core/mesh/models.h"
+#include "core/remesh/internal/surface_projection.h"
+#include "core/remesh/internal/triangulate.h"
+#include "core/remesh/quad_mesh_quality.h"
+#include "core/remesh/remesh_to_quads.h"
+#include "io/read_mesh.h"
+#include "io/write_mesh.h"
+#include "tests/support/files.h"
+#include "tests/support/meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace auxmesh {
+namespace {
+
+// Quads cut along alternating diagonals, so the triangles have valences 4 to 8.
+PolygonSoup triangulated(const PolygonSoup& soup) {
+  PolygonSoup t{soup.points, {}};
+  for (std::size_t i = 0; i < soup.faces.size(); ++i) {
+    const auto& f = soup.faces[i];
+    const std::size_t apex = f.size() == 4 && i % 2 ? 1 : 0;  // every other quad by its other diagonal
+    for (std::size_t k = 1; k + 1 < f.size(); ++k)
+      t.faces.push_back({f[apex], f[(apex + k) % f.size()], f[(apex + k + 1) % f.size()]});
+  }
+  return t;
+}
+
+// An octahedron subdivided n times and pushed onto the sphere.
+PolygonSoup sphere(int levels, double radius) {
+  PolygonSoup s{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+                {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> middle;
+    auto mid = [&](std::size_t a, std::size_t b) {
+      auto [it, added] = middle.try_emplace({std::min(a, b), std::max(a, b)}, s.points.size());
+      if (added) {
+        std::array<double, 3> p;
+        for (int i = 0; i < 3; ++i) p[i] = 0.5 * (s.points[a][i] + s.points[b][i]);
+        s.points.push_back(p);
+      }
+      return it->second;
+    };
+    std::vector<std::vector<std::size_t>> faces;
+    for (const auto& f : s.faces) {
+      const std::size_t ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
+      faces.push_back({f[0], ab, ca});
+      faces.push_back({ab, f[1], bc});
+      faces.push_back({ca, bc, f[2]});
+      faces.push_back({ab, bc, ca});
+    }
+    s.faces = std::move(faces);
+  }
+  for (auto& p : s.points) {
+    const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (double& c : p) c *= radius / n;
+  }
+  return s;
+}
+
+// The surface of a 5 x 3 x 1 plate of unit cubes with two cells missing: genus 2, sharp edges.
+PolygonSoup genus_two_plate() {
+  auto solid = [](int x, int y, int z) {
+    return z == 0 && x >= 0 && x < 5 && y >= 0 && y < 3 && !(y == 1 && (x == 1 || x == 3));
+  };
+  PolygonSoup s;
+  std::map<std::array<int, 3>, std::size_t> index;
+  auto point = [&](int x, int y, int z) {
+    auto [it, added] = index.try_emplace({x, y, z}, s.points.size());
+    if (added) s.points.push_back({double(x), double(y), double(z)});
+    return it->second;
+  };
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 3; ++y) {
+      if (!solid(x, y, 0)) continue;
+      // Each face of the cube towards an empty cell, counter-clockwise from outside.
+      const int dirs[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+      for (const auto& d : dirs) {
+        if (solid(x + d[0], y + d[1], d[2])) continue;
+        std::array<std::array<int, 3>, 4> c;
+        const int axis = d[0] ? 0 : d[1] ? 1 : 2, sign = d[0] + d[1] + d[2];
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        const int corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        for (int k = 0; k < 4; ++k) {
+          const int kk = sign > 0 ? k : 3 - k;
+          std::array<int, 3> p = {x, y, 0};
+          p[axis] += sign > 0 ? 1 : 0;
+          p[u] += corners[kk][0], p[v] += corners[kk][1];
+          c[k] = p;
+        }
+        s.faces.push_back({point(c[0][0], c[0][1], c[0][2]), point(c[1][0], c[1][1], c[1][2]),
+                           point(c[2][0], c[2][1], c[2][2]), point(c[3][0], c[3][1], c[3][2])});
+      }
+    }
+  return s;
+}
+
+RemeshOptions with_cell(double cell, std::uint64_t seed = 1) {
+  RemeshOptions o;
+  o.cell = cell;
+  o.seed = seed;
+  return o;
+}
+
+RemeshOptions with_quads(std::size_t quads) {
+  RemeshOptions o;
+  o.quads = quads;
+  return o;
+}
+
+Mesh checked(const PolygonSoup& soup) {
+  return build_checked_mesh(soup, "test", {.allow_non_quads = true, .require_quads = false});
+}
+
+// Every promise of remesh_to_quads, checked independently of its own report.
+// Generated surfaces get no folded or non-convex quad and no corner under 5 degrees. Real meshes
+// are held to what is measured today (docs/remesh.md): at most 2% folded and 0.2% non-convex
+// quads, no corner under half a degree (CGAL's isotropic remeshing leaves folded triangles and
+// needles on coarse, strongly curved inputs and at sharp features), Hausdorff under 1.5 cells.
+void expect_valid_remesh(const Mesh& input, const RemeshResult& r, double cell, const std::string& name,
+                         bool real_mesh = false) {
+  SCOPED_TRACE(name);
+  const PolygonSoup soup = polygon_soup_of(r.quads);
+  ASSERT_NO_THROW(build_checked_mesh(soup, name)) << "not a valid pure-quad mesh";
+  const TopologyStats in = topology_stats(input), out = topology_stats(r.quads);
+  EXPECT_EQ(out.faces_by_size.size(), 1u);
+  EXPECT_EQ(out.faces_by_size.count(4), 1u);
+  EXPECT_EQ(out.euler_characteristic, in.euler_characteristic);
+  EXPECT_EQ(out.components, in.components);
+  EXPECT_EQ(out.boundary_loops, in.boundary_loops);
+  const QuadMeshQuality quality = measure_quad_mesh(r.quads);
+  const std::size_t quads = r.quads.number_of_faces();
+  EXPECT_LE(quality.non_convex_faces, real_mesh ? quads / 500 : 0);
+  EXPECT_GT(quality.smallest_corner_deg, real_mesh ? 0.5 : 5.0);
+  EXPECT_EQ(quality.irregular_vertices, r.irregular_vertices);
+  // Faces turned against the input surface where they lie, counted here on their own.
+  Mesh reference = input;
+  internal::triangulate_polygons(reference);
+  const internal::SurfaceProjection surface(reference);
+  std::size_t against = 0;
+  for (Face f : r.quads.faces()) {
+    const Vector n = test::vector_area(r.quads, f);
+    Vector centre(0, 0, 0);
+    for (Vertex v : CGAL::vertices_around_face(r.quads.halfedge(f), r.quads))
+      centre = centre + (r.quads.point(v) - CGAL::ORIGIN);
+    against += n * surface.closest(CGAL::ORIGIN + centre / 4).normal <= 0 ? 1 : 0;
+  }
+  EXPECT_EQ(against, r.folded_faces);
+  EXPECT_LE(against, real_mesh ? quads / 50 : 0) << "folded quads";
+  EXPECT_LT(r.hausdorff, (real_mesh ? 1.5 : 1.0) * cell) << "too far from the input";
+  EXPECT_LE(r.mean_distance, r.hausdorff);
+  // Quads about cell/2 on a side: the mean edge within a factor 1.5 of it.
+  EXPECT_GT(quality.edge_mean, cell / 3) << quality.edge_mean;
+  EXPECT_LT(quality.edge_mean, cell * 0.75) << quality.edge_mean;
+}
+
+struct Surface {
+  std::string name;
+  PolygonSoup soup;
+  double cell;
+};
+
+std::vector<Surface> generated_surfaces() {
+  const PolygonSoup torus = triangulated(polygon_soup_of(make_torus(24, 12, 2.0, 0.75)));
+  return {
+      {"sphere", sphere(4, 1.0), 0.25},
+      {"quad torus", polygon_soup_of(make_torus(30, 14, 2.0, 0.75)), 0.4},
+      {"triangle torus", torus, 0.4},
+      {"open disc", triangulated(polygon_soup_of(make_grid(12, 9, 0.5))), 0.6},
+      {"open tube", triangulated(polygon_soup_of(make_cylinder(20, 10, 1.0, 2.0))), 0.35},
+      {"genus two plate", triangulated(genus_two_plate()), 0.4},
+      {"sphere and torus", test::joined_soups(sphere(3, 1.0), torus, {5, 0, 0}), 0.3},
+  };
+}
+
+class RemeshGenerated : public ::testing::TestWithParam<int> {};
+
+TEST_P(RemeshGenerated, keeps_every_invariant) {
+  const Surface s = generated_surfaces()[GetParam()];
+  const Mesh input = checked(s.soup);
+  const RemeshResult r = remesh_to_quads(input, with_cell(s.cell));
+  expect_valid_remesh(input, r, s.cell, s.name);
+  EXPECT_GT(r.regular_fraction, 0.75) << s.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Surfaces, RemeshGenerated, ::testing::Range(0, int(generated_surfaces().size())));
+
+TEST(Remesh, genus_two_plate_keeps_its_sharp_edges_as_quad_edges) {
+  const Mesh input = checked(triangulated(genus_two_plate()));
+  const RemeshResult r = remesh_to_quads(input, with_cell(0.4));
+  EXPECT_GT(r.sharp_edges, 0u);
+  // Every vertex stays on the plate's surface; the corners of the plate stay corners.
+  for (const auto& corner : {Point(0, 0, 0), Point(5, 3, 1), Point(1, 1, 0), Point(4, 2, 1)}) {
+    double nearest = INFINITY;
+    for (Vertex v : r.quads.vertices()) nearest = std::min(nearest, CGAL::squared_distance(r.quads.point(v), corner));
+    EXPECT_LT(nearest, 1e-12) << corner;
+  }
+}
+
+TEST(Remesh, quad_count_is_about_what_was_asked) {
+  const Mesh input = checked(sphere(4, 1.0));
+  for (std::size_t quads : {200, 1000, 4000}) {
+    const RemeshResult r = remesh_to_quads(input, with_quads(quads));
+    EXPECT_GT(r.quads.number_of_faces(), quads * 0.7) << quads;
+    EXPECT_LT(r.quads.number_of_faces(), quads * 1.4) << quads;
+    expect_valid_remesh(input, r, r.cell, "sphere " + std::to_string(quads));
+  }
+}
+
+TEST(Remesh, component_smaller_than_a_cell_is_kept_and_reported) {
+  const Mesh input = checked(test::joined_soups(sphere(3, 1.0), sphere(1, 0.05), {3, 0, 0}));
+  const RemeshResult r = remesh_to_quads(input, with_cell(0.3));
+  EXPECT_EQ(r.small_components, 1u);
+  expect_valid_remesh(input, r, 0.3, "sphere with a speck");
+}
+
+TEST(Remesh, same_seed_same_mesh) {
+  const Mesh input = checked(triangulated(polygon_soup_of(make_torus(24, 12, 2.0, 0.75))));
+  const PolygonSoup a = polygon_soup_of(remesh_to_quads(input, with_cell(0.4, 7)).quads);
+  const PolygonSoup b = polygon_soup_of(remesh_to_quads(input, with_cell(0.4, 7)).quads);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.faces, b.faces);
+}
+
+TEST(Remesh, refuses_bad_options_naming_the_field) {
+  const Mesh input = checked(sphere(2, 1.0));
+  auto field_of = [&](const RemeshOptions& o) {
+    try {
+      remesh_to_quads(input, o);
+    } catch (const InvalidOptionError& e) {
+      return e.field;
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(field_of({}), "cell");
+  RemeshOptions both = with_cell(0.3);
+  both.quads = 100;
+  EXPECT_EQ(field_of(both), "cell");
+  EXPECT_EQ(field_of(with_cell(-1)), "cell");
+  EXPECT_EQ(field_of(with_cell(INFINITY)), "cell");
+  EXPECT_EQ(field_of(with_quads(0)), "quads");
+  RemeshOptions flat = with_cell(0.3);
+  flat.sharp_angle_deg = 0;
+  EXPECT_EQ(field_of(flat), "sharp_angle_deg");
+  EXPECT_THROW(remesh_to_quads(Mesh(), with_cell(1)), InvalidInputError);
+}
+
+// Every triangle and quad-dominant mesh of the shared data, at about 1,500 quads.
+class RemeshSharedMesh : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RemeshSharedMesh, keeps_every_invariant) {
+  AUXMESH_SHARED_FILE_OR_SKIP(file, GetParam());
+  const Mesh input = checked(read_polygon_soup(file));
+  const RemeshResult r = remesh_to_quads(input, with_quads(1500));
+  expect_valid_remesh(input, r, r.cell, GetParam(), true);
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, RemeshSharedMesh,
+                         ::testing::ValuesIn(test::shared_meshes({"triangle", "quad_dominant"})));
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RemeshSharedMesh);
+
+}  // namespace
+}  // namespace auxmesh
