@@ -8,6 +8,9 @@
 // and the neighbouring stripes lie across q's opposite edge c->d and r's opposite edge.
 #include "core/extract/find_bow_tie_pairing.h"
 #include "core/extract/internal/bow_tie_corners.h"
+#include "core/extract/internal/global_pairing.h"
+#include "core/extract/internal/internally_paired_upper_bound.h"
+#include "core/extract/internal/stripe_walk.h"
 #include "core/mesh/errors.h"
 
 #include <deque>
@@ -81,55 +84,11 @@ class PairingSearch {
     paired_quads_ += 2;
   }
 
-  // The shared halfedge of the next bow tie up the stripe (across q's side edge at target(h)),
-  // or down it (across q's side edge at source(h)); null at a border.
-  Halfedge step_up(Halfedge h) const {
-    const Halfedge side = mesh_.opposite(mesh_.next(h));
-    return mesh_.is_border(side) ? Halfedge() : mesh_.next(side);
-  }
-  Halfedge step_down(Halfedge h) const {
-    const Halfedge side = mesh_.opposite(mesh_.prev(h));
-    return mesh_.is_border(side) ? Halfedge() : mesh_.prev(side);
-  }
-  // GETOPPOSITESIDENEIGHBOR for the neighbouring stripes: the bow tie whose face shares the
-  // opposite edge of q (left) or of r (right), oriented like this one.
-  Halfedge stripe_left(Halfedge h) const {
-    const Halfedge across = mesh_.opposite(mesh_.next(mesh_.next(h)));
-    if (mesh_.is_border(across)) return Halfedge();
-    return mesh_.opposite(mesh_.next(mesh_.next(across)));
-  }
-  Halfedge stripe_right(Halfedge h) const {
-    const Halfedge across = mesh_.opposite(mesh_.next(mesh_.next(mesh_.opposite(h))));
-    if (mesh_.is_border(across)) return Halfedge();
-    return mesh_.next(mesh_.next(across));
-  }
-
-  // FINDBOWTIES: grow the stripe through `seed` up and down until it closes or stops, then the
-  // stripes beside each of its bow ties, breadth first (a queue instead of recursion).
+  // FINDBOWTIES from one seed (internal/stripe_walk.h).
   void find_bow_ties(Halfedge seed) {
     std::deque<Halfedge> seeds{seed};
-    std::vector<Halfedge> stripe;
-    while (!seeds.empty()) {
-      const Halfedge s = seeds.front();
-      seeds.pop_front();
-      if (!can_pair(s)) continue;
-      stripe.clear();
-      pair(s);
-      stripe.push_back(s);
-      for (Halfedge h = step_up(s); can_pair(h); h = step_up(h)) {
-        pair(h);
-        stripe.push_back(h);
-      }
-      for (Halfedge h = step_down(s); can_pair(h); h = step_down(h)) {
-        pair(h);
-        stripe.push_back(h);
-      }
-      for (Halfedge h : stripe) {
-        const Halfedge left = stripe_left(h), right = stripe_right(h);
-        if (can_pair(left)) seeds.push_back(left);
-        if (can_pair(right)) seeds.push_back(right);
-      }
-    }
+    internal::grow_stripes(
+        mesh_, seeds, [this](Halfedge h) { return can_pair(h); }, [this](Halfedge h) { pair(h); });
   }
 
   const Mesh& mesh_;
@@ -153,6 +112,8 @@ Face face_at(const Mesh& mesh, std::size_t index, const char* field) {
 }
 
 }  // namespace
+
+const char* to_string(PairingMethod method) { return method == PairingMethod::greedy ? "greedy" : "global"; }
 
 Pairing::Pairing(const Mesh& quads, const PairingResult& counts)
     : quads_(&quads),
@@ -196,6 +157,7 @@ Pairing find_bow_tie_pairing(Mesh& quads, const PairingOptions& options) {
   best.quads = 0;
   for (Face f : quads.faces()) best.quads += quads.degree(f) == 4 ? 1 : 0;
   bool have_best = false;
+  std::vector<BowTieUp> runs;  // every restart's pairing, proposals for the global pairing
   for (int run = 0; run < options.restarts && face_count > 0; ++run) {
     Halfedge start = run == 0 ? user_start : Halfedge();
     if (start == Halfedge()) {
@@ -207,6 +169,7 @@ Pairing find_bow_tie_pairing(Mesh& quads, const PairingOptions& options) {
       start = h;
     }
     search.run(start);
+    if (options.method == PairingMethod::global) runs.push_back(search.up());
     const auto sites = internal::find_internal_bow_tie_sites(quads, search.up());
     const std::size_t paired = search.paired_quads(), inner = internally_paired(sites);
     if (!have_best || paired > best.paired_quads ||
@@ -223,6 +186,30 @@ Pairing find_bow_tie_pairing(Mesh& quads, const PairingOptions& options) {
   }
   best.restarts = options.restarts;
   best.seed = options.seed;
+  best.method = options.method;
+  best.greedy_paired_quads = best.paired_quads;
+  best.greedy_internally_paired_quads = best.internally_paired_quads;
+  best.internally_paired_upper_bound = internal::internally_paired_upper_bound(quads);
+
+  if (options.method == PairingMethod::global && face_count > 0) {
+    BowTieUp improved = best_up;
+    const internal::GlobalPairingStats stats = internal::improve_pairing_globally(quads, improved, runs);
+    // Counted again by the same code as the greedy result: the improvement is kept only if it
+    // is one by that count too, so global is never below greedy whatever the local search did.
+    auto sites = internal::find_internal_bow_tie_sites(quads, improved);
+    std::size_t paired = 0;
+    for (Face f : quads.faces()) paired += improved[f.idx()] != Halfedge() ? 1 : 0;
+    const std::size_t inner = internally_paired(sites);
+    if (paired >= best.paired_quads && inner >= best.internally_paired_quads) {
+      best.paired_quads = paired;
+      best.internally_paired_quads = inner;
+      best.bow_ties = paired / 2;
+      best.internal_bow_ties = sites.size();
+      best.global_moves = stats.accepted_moves;
+      best_up = std::move(improved);
+      best_sites = std::move(sites);
+    }
+  }
 
   // Leave the kept pairing in the mesh's property maps.
   auto id = quads.add_property_map<Face, int>(prop::bow_tie_id, -1).first;

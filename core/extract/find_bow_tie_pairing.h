@@ -1,5 +1,6 @@
-// The paper's pairing search (Algorithm 3.1): neighbouring quads paired into bow ties along
-// stripes, stripe after stripe, from several random starts (docs/method.md).
+// The pairing of quads into bow ties: the paper's greedy search (Algorithm 3.1), stripe after
+// stripe from several random starts, and by default a global improvement of its result
+// (docs/method.md).
 #pragma once
 
 #include "core/mesh/mesh_types.h"
@@ -10,30 +11,44 @@
 
 namespace auxmesh {
 
+enum class PairingMethod {
+  greedy,  // the paper's search alone
+  global,  // the greedy result, then whole phase domains and seams re-paired where that is better
+};
+
 struct PairingOptions {
-  int restarts = 16;                      // searches from random start quads; the best is kept
-  std::uint64_t seed = 1;                 // seeds the random starts: same seed, same result
-  std::optional<std::size_t> start_face;  // first search starts here (face index) if given
-  std::optional<std::size_t> pair_face;   // ... paired with this edge neighbour if given
+  PairingMethod method = PairingMethod::global;  // never fewer paired or internally paired than greedy
+  int restarts = 16;                             // searches from random start quads; the best is kept
+  std::uint64_t seed = 1;                        // seeds the random starts: same seed, same result
+  std::optional<std::size_t> start_face;         // first search starts here (face index) if given
+  std::optional<std::size_t> pair_face;          // ... paired with this edge neighbour if given
 };
 
 struct PairingResult {
   std::size_t quads = 0;
-  std::size_t paired_quads = 0;             // quads in a bow tie
-  std::size_t internally_paired_quads = 0;  // quads just below an internal bow tie
+  std::size_t paired_quads = 0;                   // quads in a bow tie
+  std::size_t internally_paired_quads = 0;        // quads just below an internal bow tie
+  std::size_t internally_paired_upper_bound = 0;  // no pairing of this mesh has more (proven)
+  std::size_t greedy_paired_quads = 0;            // the greedy search's counts (global starts there)
+  std::size_t greedy_internally_paired_quads = 0;
   std::size_t bow_ties = 0;
   std::size_t internal_bow_ties = 0;
   int restarts = 0;
   std::uint64_t seed = 0;
   int best_restart = 0;  // which restart was kept (0-based)
+  PairingMethod method = PairingMethod::greedy;
+  std::size_t global_moves = 0;  // moves the global pairing kept (0 for greedy)
 };
 
 class Pairing;
 
-/// Runs the search and leaves the kept pairing in the property maps of `quads`
-/// (prop::bow_tie_id, prop::bow_tie_up, prop::internally_paired).
-/// \pre `quads` is a valid polygon Surface_mesh (see build_checked_mesh); non-quads stay unpaired.
-/// \throws InvalidOptionError naming restarts, start_face or pair_face for a value that is out of
+/// The method's name in reports and on the command line ("greedy", "global").
+const char* to_string(PairingMethod method);
+
+/// Runs the search (and with PairingMethod::global the improvement) and leaves the kept pairing in the property maps of
+/// `quads` (prop::bow_tie_id, prop::bow_tie_up, prop::internally_paired). \pre `quads` is a valid polygon Surface_mesh
+/// (see build_checked_mesh); non-quads stay unpaired. \throws InvalidOptionError naming restarts, start_face or
+/// pair_face for a value that is out of
 ///         range, not a quad or not an edge neighbour.
 /// \post the returned handle reads those maps; it is valid while `quads` lives and is not changed.
 Pairing find_bow_tie_pairing(Mesh& quads, const PairingOptions& options = {});

@@ -1,0 +1,407 @@
+// The global pairing: a local search seeded by the greedy pairing (docs/method.md).
+//
+// The greedy search grows stripes outwards from one start, so where two fronts meet out of phase
+// (around singular vertices, along seams between stripe families) lanes of quads are left without
+// internal bow ties. Such a seam has ends, so both of its sides belong to one connected growth:
+// it cannot be told apart as a domain of its own. The search therefore works on regions:
+//  - fusion: where another pairing (the greedy's other restarts) differs from the current one, the
+//    differing quads fall into connected parts around which the two agree; either pairing may be
+//    taken on each part on its own merit;
+//  - balls: a ball of quads around each lost quad (unpaired, or with no internal bow tie at its
+//    upper corner) is unpaired and re-grown from one bow tie beside it at a time, so that its
+//    stripes, in their phase, run through; then what is left is paired as the greedy's second
+//    pass does. This moves a seam sideways where that shortens it or takes it onto singular
+//    vertices and borders, where it costs less.
+// A move is kept only if, counted at the vertices of its region, it improves the counts.
+#include "core/extract/internal/global_pairing.h"
+
+#include "core/extract/internal/stripe_walk.h"
+
+#include <algorithm>
+#include <deque>
+#include <numeric>
+
+namespace auxmesh::internal {
+namespace {
+
+constexpr int max_passes = 8;              // each pass tries every ball; most meshes settle in 3 or 4
+constexpr int ball_radius = 3;             // in quads, around a lost quad
+constexpr std::size_t seeds_per_ball = 8;  // bow ties beside a ball tried, each bringing its phase
+
+// Which corner of face f (paired, with canonical halfedge h) is its upper opposite-edge corner.
+Vertex upper_opposite_corner(const Mesh& mesh, Face f, Halfedge h) {
+  if (mesh.face(h) == f) return mesh.target(mesh.next(h));
+  return mesh.source(mesh.prev(mesh.opposite(h)));
+}
+
+// Paired quads and internally paired quads, of a region.
+struct Counts {
+  long paired = 0;
+  long internally_paired = 0;
+  bool operator==(const Counts&) const = default;
+};
+
+// One count up and the other not down: the rule that keeps global above greedy.
+bool improves(const Counts& before, const Counts& after) {
+  return (after.paired >= before.paired && after.internally_paired > before.internally_paired) ||
+         (after.paired > before.paired && after.internally_paired >= before.internally_paired);
+}
+
+class GlobalPairing {
+ public:
+  GlobalPairing(const Mesh& mesh, BowTieUp& up)
+      : mesh_(mesh),
+        up_(up),
+        is_quad_(mesh.number_of_faces(), 0),
+        in_region_(mesh.number_of_faces(), 0),
+        domain_(mesh.number_of_faces(), -1),
+        changed_at_(mesh.number_of_faces(), 0),
+        tried_at_(mesh.number_of_faces(), 0),
+        vertex_stamp_(mesh.number_of_vertices(), 0),
+        edge_stamp_(mesh.number_of_edges(), 0) {
+    for (Face f : mesh.faces()) is_quad_[f.idx()] = mesh.degree(f) == 4;
+  }
+
+  GlobalPairingStats run(const std::vector<BowTieUp>& proposals) {
+    for (const BowTieUp& proposal : proposals) fuse(proposal);
+    for (int pass = 0; pass < max_passes; ++pass) {
+      ++stats_.passes;
+      const std::size_t accepted = stats_.accepted_moves;
+      ball_moves();
+      domain_moves();
+      if (stats_.accepted_moves == accepted) break;
+    }
+    return stats_;
+  }
+
+ private:
+  bool paired(Face f) const { return up_[f.idx()] != Halfedge(); }
+  Face partner(Face f) const {
+    const Halfedge h = up_[f.idx()];
+    const Face q = mesh_.face(h);
+    return q == f ? mesh_.face(mesh_.opposite(h)) : q;
+  }
+  Face neighbour(Halfedge h) const {
+    const Halfedge o = mesh_.opposite(h);
+    return mesh_.is_border(o) ? Face() : mesh_.face(o);
+  }
+  bool can_pair_in_region(Halfedge h) const {
+    if (h == Halfedge() || mesh_.is_border(h) || mesh_.is_border(mesh_.opposite(h))) return false;
+    const Face q = mesh_.face(h), r = mesh_.face(mesh_.opposite(h));
+    return q != r && in_region_[q.idx()] && in_region_[r.idx()] && is_quad_[q.idx()] && is_quad_[r.idx()] &&
+           !paired(q) && !paired(r);
+  }
+  void pair(Halfedge h) { up_[mesh_.face(h).idx()] = up_[mesh_.face(mesh_.opposite(h)).idx()] = h; }
+  void grow(std::deque<Halfedge>& seeds) {
+    grow_stripes(
+        mesh_, seeds, [this](Halfedge h) { return can_pair_in_region(h); }, [this](Halfedge h) { pair(h); });
+  }
+
+  // The region: faces with their partners, so that unpairing it leaves no half bow tie behind.
+  void add_to_region(Face f) {
+    if (f == Face() || in_region_[f.idx()] || !is_quad_[f.idx()]) return;
+    in_region_[f.idx()] = 1;
+    region_.push_back(f);
+    if (paired(f)) add_to_region(partner(f));
+  }
+  void clear_region() {
+    for (Face f : region_) in_region_[f.idx()] = 0;
+    region_.clear();
+  }
+
+  // The counts of the region: its paired quads, and the internally paired quads credited at its
+  // vertices (the only ones a change inside it can affect).
+  Counts region_counts() {
+    ++stamp_;
+    Counts counts;
+    for (Face f : region_) {
+      counts.paired += paired(f) ? 1 : 0;
+      for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
+        if (vertex_stamp_[v.idx()] == stamp_) continue;
+        vertex_stamp_[v.idx()] = stamp_;
+        counts.internally_paired += internal_bow_tie_credit(mesh_, up_, v, corners_);
+      }
+    }
+    return counts;
+  }
+
+  // Keeps the region's new pairing if it is better than `before`; else puts back `saved_`.
+  bool keep_if_better(const Counts& before) {
+    ++stats_.tried_moves;
+    if (improves(before, region_counts())) {
+      ++stats_.accepted_moves;
+      ++move_;
+      for (Face f : region_) changed_at_[f.idx()] = move_;
+      return true;
+    }
+    for (std::size_t i = 0; i < region_.size(); ++i) up_[region_[i].idx()] = saved_[i];
+    return false;
+  }
+  void save_region() {
+    saved_.clear();
+    for (Face f : region_) saved_.push_back(up_[f.idx()]);
+  }
+
+  void fuse(const BowTieUp& proposal) {
+    std::vector<Face> stack, done;
+    for (Face seed : mesh_.faces()) {
+      if (up_[seed.idx()] == proposal[seed.idx()] || in_region_[seed.idx()]) continue;
+      in_region_[seed.idx()] = 1;
+      stack.assign(1, seed);
+      while (!stack.empty()) {
+        const Face f = stack.back();
+        stack.pop_back();
+        region_.push_back(f);
+        for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
+          const Face n = neighbour(k);
+          if (n == Face() || in_region_[n.idx()] || up_[n.idx()] == proposal[n.idx()]) continue;
+          in_region_[n.idx()] = 1;
+          stack.push_back(n);
+        }
+      }
+      // Both pairings' partners of a differing quad differ too, and are its edge neighbours.
+      const Counts before = region_counts();
+      save_region();
+      for (Face f : region_) up_[f.idx()] = proposal[f.idx()];
+      keep_if_better(before);
+      done.insert(done.end(), region_.begin(), region_.end());  // marked until the sweep ends
+      region_.clear();
+    }
+    for (Face f : done) in_region_[f.idx()] = 0;
+  }
+
+  // The bow ties just outside the region, one halfedge each, in the order met.
+  std::vector<Halfedge> bow_ties_around_region() {
+    std::vector<Halfedge> around;
+    ++stamp_;
+    for (Face f : region_)
+      for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
+        const Face n = neighbour(k);
+        if (n == Face() || in_region_[n.idx()] || !paired(n)) continue;
+        const Halfedge h = up_[n.idx()];
+        if (edge_stamp_[mesh_.edge(h).idx()] == stamp_) continue;
+        edge_stamp_[mesh_.edge(h).idx()] = stamp_;
+        around.push_back(h);
+      }
+    return around;
+  }
+
+  // Unpairs the region and grows into it the stripes of the bow ties `from` just outside it.
+  void regrow_from(std::initializer_list<Halfedge> from) { regrow_from(from.begin(), from.end()); }
+  template <class Iterator>
+  void regrow_from(Iterator begin, Iterator end) {
+    for (Face f : region_) up_[f.idx()] = Halfedge();
+    std::deque<Halfedge> seeds;
+    for (Iterator h = begin; h != end; ++h)
+      for (Halfedge w : {step_up(mesh_, *h), step_down(mesh_, *h), stripe_left(mesh_, *h), stripe_right(mesh_, *h)})
+        if (can_pair_in_region(w)) seeds.push_back(w);
+    grow(seeds);
+    pair_leftovers();
+  }
+
+  // Quads of the region the grown stripes did not reach: as the greedy's second pass, paired away
+  // from a paired neighbour (with the quad on the far side), else with any free neighbour.
+  void pair_leftovers() {
+    for (Face q : region_) {
+      if (paired(q)) continue;
+      Halfedge chosen;
+      for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(q), mesh_)) {
+        const Face n = neighbour(k);
+        const Halfedge far_side = mesh_.next(mesh_.next(k));
+        if (n != Face() && paired(n) && can_pair_in_region(far_side)) {
+          chosen = far_side;
+          break;
+        }
+      }
+      for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(q), mesh_))
+        if (chosen == Halfedge() && can_pair_in_region(k)) chosen = k;
+      if (chosen == Halfedge()) continue;
+      std::deque<Halfedge> seeds{chosen};
+      grow(seeds);
+    }
+  }
+
+  // Unpaired, or without an internal bow tie at its upper corner.
+  bool lost(Face f) {
+    if (!is_quad_[f.idx()]) return false;
+    const Halfedge h = up_[f.idx()];
+    return h == Halfedge() || internal_bow_tie_credit(mesh_, up_, upper_opposite_corner(mesh_, f, h), corners_) == 0;
+  }
+
+  // The region: quads within ball_radius steps of `center` (with their partners).
+  void ball_around(Face center) {
+    ring_.assign(1, center);
+    add_to_region(center);
+    for (int step = 0; step < ball_radius; ++step) {
+      next_ring_.clear();
+      for (Face f : ring_)
+        for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
+          const Face n = neighbour(k);
+          if (n == Face() || in_region_[n.idx()] || !is_quad_[n.idx()]) continue;
+          const std::size_t size = region_.size();
+          add_to_region(n);
+          next_ring_.insert(next_ring_.end(), region_.begin() + std::ptrdiff_t(size), region_.end());
+        }
+      ring_.swap(next_ring_);
+    }
+  }
+
+  // Whether a move changed the region or the ring around it since `center`'s ball was last tried.
+  bool changed_since_tried(Face center) const {
+    for (Face f : region_) {
+      if (changed_at_[f.idx()] >= tried_at_[center.idx()]) return true;
+      for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
+        const Face n = neighbour(k);
+        if (n != Face() && changed_at_[n.idx()] >= tried_at_[center.idx()]) return true;
+      }
+    }
+    return false;
+  }
+
+  // A ball around every lost quad, re-grown from a few bow ties beside it in turn (one at a time:
+  // growing from all sides at once would meet out of phase again); balls already tried are tried
+  // again only after something near them changed.
+  void ball_moves() {
+    for (Face center : mesh_.faces()) {
+      if (!lost(center)) continue;
+      ball_around(center);
+      if (tried_at_[center.idx()] == 0 || changed_since_tried(center)) {
+        const std::vector<Halfedge> around = bow_ties_around_region();
+        const std::size_t tries = std::min(around.size(), seeds_per_ball);
+        const Counts before = region_counts();
+        save_region();
+        bool kept = false;
+        for (std::size_t t = 0; t < tries && !kept; ++t) {
+          regrow_from({around[t * around.size() / tries]});
+          kept = keep_if_better(before);
+        }
+        tried_at_[center.idx()] = move_ + 1;  // changes from now on count as after the try
+      }
+      clear_region();
+    }
+  }
+
+  // Whether the pairing has a bow tie on the edge of g.
+  bool present(Halfedge g) const {
+    if (g == Halfedge() || mesh_.is_border(g)) return false;
+    const Halfedge u = up_[mesh_.face(g).idx()];
+    return u != Halfedge() && mesh_.edge(u) == mesh_.edge(g);
+  }
+
+  // Phase domains: connected sets of bow ties that continue one another (up, down, across).
+  // Where ball moves leave islands of another phase, an island is a domain of its own.
+  std::vector<std::vector<Face>> phase_domains() {
+    std::vector<std::vector<Face>> domains;
+    std::fill(domain_.begin(), domain_.end(), -1);
+    std::vector<Face> stack;
+    for (Face f : mesh_.faces()) {
+      if (!paired(f) || domain_[f.idx()] >= 0) continue;
+      const int id = int(domains.size());
+      domains.emplace_back();
+      domain_[f.idx()] = id;
+      stack.assign(1, f);
+      while (!stack.empty()) {
+        const Face g = stack.back();
+        stack.pop_back();
+        domains.back().push_back(g);
+        const Halfedge h = up_[g.idx()];
+        for (Halfedge w : {h, step_up(mesh_, h), step_down(mesh_, h), stripe_left(mesh_, h), stripe_right(mesh_, h)}) {
+          if (!present(w)) continue;
+          for (Face n : {mesh_.face(w), mesh_.face(mesh_.opposite(w))})
+            if (domain_[n.idx()] < 0) {
+              domain_[n.idx()] = id;
+              stack.push_back(n);
+            }
+        }
+      }
+    }
+    return domains;
+  }
+
+  // Every domain but the largest, with the unpaired quads beside it, re-grown from all the bow
+  // ties of one neighbouring domain at a time (which takes that domain's phase across it).
+  void domain_moves() {
+    std::vector<std::vector<Face>> domains = phase_domains();
+    std::vector<std::size_t> order(domains.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return domains[a].size() < domains[b].size(); });
+    if (!order.empty()) order.pop_back();
+    std::vector<char> changed(domains.size(), 0);
+    std::vector<Halfedge> from;
+    for (std::size_t r : order) {
+      if (changed[r]) continue;
+      for (Face f : domains[r]) {
+        add_to_region(f);
+        for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_))
+          if (neighbour(k) != Face() && !paired(neighbour(k))) add_to_region(neighbour(k));
+      }
+      const std::vector<Halfedge> around = bow_ties_around_region();
+      std::vector<int> neighbours;
+      for (Halfedge h : around) neighbours.push_back(domain_[mesh_.face(h).idx()]);
+      std::sort(neighbours.begin(), neighbours.end());
+      neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+      const Counts before = region_counts();
+      save_region();
+      for (int d : neighbours) {
+        if (d < 0 || std::size_t(d) == r || changed[d]) continue;
+        from.clear();
+        for (Halfedge h : around)
+          if (domain_[mesh_.face(h).idx()] == d) from.push_back(h);
+        regrow_from(from.begin(), from.end());
+        if (keep_if_better(before)) {
+          changed[r] = changed[d] = 1;
+          break;
+        }
+      }
+      clear_region();
+    }
+  }
+
+  const Mesh& mesh_;
+  BowTieUp& up_;
+  GlobalPairingStats stats_;
+  std::vector<char> is_quad_, in_region_;
+  std::vector<int> domain_;  // per face, as phase_domains() last labelled them
+  std::vector<Face> region_, ring_, next_ring_;
+  std::vector<Halfedge> saved_, corners_;
+  std::vector<std::size_t> changed_at_, tried_at_;  // move counter when a face changed / a ball was tried
+  std::size_t move_ = 0;
+  std::vector<unsigned> vertex_stamp_, edge_stamp_;
+  unsigned stamp_ = 0;
+};
+
+}  // namespace
+
+int internal_bow_tie_credit(const Mesh& mesh, const BowTieUp& up, Vertex v, std::vector<Halfedge>& corners) {
+  // The same tests as find_internal_bow_tie_sites, at one vertex.
+  if (mesh.is_border(v) || mesh.degree(v) != 4) return 0;
+  incoming_ccw(mesh, v, corners);
+  Halfedge move[4];
+  for (int i = 0; i < 4; ++i) {
+    move[i] = corner_move(mesh, up, mesh.face(corners[i]), v);
+    if (move[i] == Halfedge()) return 0;
+  }
+  for (int i = 0; i < 2; ++i) {
+    const int a = i, b = i + 1, c = (i + 2) % 4, d = (i + 3) % 4;
+    if (move[a] != move[b] || move[c] != move[d] || move[a] == move[c]) continue;
+    if (on_shared_edge(mesh, up, move[a]) || on_shared_edge(mesh, up, move[c])) continue;
+    const Vertex u1 = mesh.source(corners[b]), u2 = mesh.source(corners[d]);
+    if (u1 == u2) continue;
+    if (corner_move(mesh, up, mesh.face(corners[b]), u1) == corner_move(mesh, up, mesh.face(corners[c]), u1) ||
+        corner_move(mesh, up, mesh.face(corners[d]), u2) == corner_move(mesh, up, mesh.face(corners[a]), u2))
+      continue;
+    int below = 0;
+    for (int k = 0; k < 4 && below < 2; ++k) {
+      const Face f = mesh.face(corners[k]);
+      if (upper_opposite_corner(mesh, f, up[f.idx()]) == v) ++below;
+    }
+    return below;
+  }
+  return 0;
+}
+
+GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals) {
+  return GlobalPairing(mesh, up).run(proposals);
+}
+
+}  // namespace auxmesh::internal

@@ -1,0 +1,34 @@
+// Internal: the global pairing, a local search over whole phase domains and small balls of
+// quads, seeded by the greedy search's pairing (docs/method.md, "The global pairing").
+#pragma once
+
+#include "core/extract/internal/bow_tie_corners.h"
+#include "core/mesh/mesh_types.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace auxmesh::internal {
+
+struct GlobalPairingStats {
+  int passes = 0;                  // passes over all moves until none was accepted (or the cap)
+  std::size_t tried_moves = 0;     // regions re-paired and evaluated
+  std::size_t accepted_moves = 0;  // of those, the ones kept
+};
+
+// Improves `up`, a pairing of `mesh`, in place. A move replaces the pairing on a region: by that
+// of one of the `proposals` (other pairings, e.g. the greedy search's other restarts) on a
+// connected part where the two differ, or by the stripes of one neighbouring phase domain grown
+// into a whole domain or a small ball of quads around a gap. A move is kept only when, counted
+// at the region's vertices, internally paired quads increase and paired quads do not decrease
+// (or paired increase and internally paired do not decrease), so neither count can fall below
+// the starting pairing's. Deterministic: the same input gives the same output.
+// \pre `up` and the proposals pair only edge-adjacent quads of `mesh`, the same halfedge on both faces.
+GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals);
+
+// How many quads the internal bow tie around v credits (0 when none forms there): the per-vertex
+// form of find_internal_bow_tie_sites, so that a move is evaluated where it changed something.
+// `corners` is scratch space.
+int internal_bow_tie_credit(const Mesh& mesh, const BowTieUp& up, Vertex v, std::vector<Halfedge>& corners);
+
+}  // namespace auxmesh::internal

@@ -1,0 +1,96 @@
+// The upper bound of docs/method.md. Why it holds:
+//  - an internally paired quad is paired, and paired quads are matched in the dual graph;
+//  - the quad is credited at an interior vertex of valence 4 whose four faces are paired quads
+//    (an "eligible" vertex), at most two quads per vertex, each quad at one vertex;
+//  - at a vertex with an internal bow tie, every face around it has that vertex on its opposite
+//    edge (the corners there move along the walls between the stripes). A quad's opposite edge
+//    joins two adjacent corners, so two diagonal corners of a quad never both carry one: the
+//    vertices with internal bow ties are independent in the graph joining the diagonal corners of
+//    each quad, and an independent set has at most one end of each edge of a matching, and at
+//    most (k - 1) / 2 vertices of a cycle of odd length k.
+#include "core/extract/internal/internally_paired_upper_bound.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/max_cardinality_matching.hpp>
+
+#include <algorithm>
+#include <vector>
+
+namespace auxmesh::internal {
+namespace {
+
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+
+std::size_t maximum_matching_size(const Graph& graph) {
+  std::vector<boost::graph_traits<Graph>::vertex_descriptor> mate(boost::num_vertices(graph));
+  boost::edmonds_maximum_cardinality_matching(graph, mate.data());
+  return boost::matching_size(graph, mate.data());
+}
+
+bool is_quad(const Mesh& mesh, Face f) { return f != Face() && mesh.degree(f) == 4; }
+
+}  // namespace
+
+std::size_t internally_paired_upper_bound(const Mesh& mesh) {
+  // Quads that share an edge.
+  Graph dual(mesh.number_of_faces());
+  for (Edge e : mesh.edges()) {
+    const Face f = mesh.face(mesh.halfedge(e, 0)), g = mesh.face(mesh.halfedge(e, 1));
+    if (is_quad(mesh, f) && is_quad(mesh, g) && f != g) boost::add_edge(f.idx(), g.idx(), dual);
+  }
+  const std::size_t paired_bound = 2 * maximum_matching_size(dual);
+
+  // Vertices where an internal bow tie can form, numbered.
+  std::vector<int> eligible(mesh.number_of_vertices(), -1);
+  int eligible_count = 0;
+  for (Vertex v : mesh.vertices()) {
+    if (mesh.is_border(v) || mesh.degree(v) != 4) continue;
+    bool all_quads = true;
+    for (Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) all_quads = all_quads && is_quad(mesh, f);
+    if (all_quads) eligible[v.idx()] = eligible_count++;
+  }
+  // Around an interior vertex of odd valence k, consecutive neighbours are diagonal in the quad
+  // between them: a k-cycle, with at most (k - 1) / 2 of its vertices independent where a
+  // matching would only show (k + 1) / 2. Such cycles, vertex-disjoint, are bounded that way.
+  std::vector<char> in_cycle(mesh.number_of_vertices(), 0);
+  std::size_t cycle_bound = 0;
+  std::vector<Vertex> ring;
+  for (Vertex v : mesh.vertices()) {
+    if (mesh.is_border(v) || mesh.degree(v) % 2 == 0 || mesh.degree(v) < 3) continue;
+    ring.clear();
+    bool usable = true;
+    for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+      const Vertex w = mesh.source(h);
+      usable = usable && is_quad(mesh, mesh.face(h)) && eligible[w.idx()] >= 0 && !in_cycle[w.idx()] &&
+               std::find(ring.begin(), ring.end(), w) == ring.end();
+      ring.push_back(w);
+    }
+    if (!usable) continue;
+    for (Vertex w : ring) in_cycle[w.idx()] = 1;
+    cycle_bound += (ring.size() - 1) / 2;
+  }
+
+  Graph diagonal(static_cast<std::size_t>(eligible_count));
+  std::size_t quads_with_eligible_corner = 0, outside_cycles = 0;
+  for (Vertex v : mesh.vertices()) outside_cycles += eligible[v.idx()] >= 0 && !in_cycle[v.idx()] ? 1 : 0;
+  for (Face f : mesh.faces()) {
+    if (!is_quad(mesh, f)) continue;
+    Vertex corner[4];
+    int k = 0;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corner[k++] = v;
+    bool any = false;
+    for (int i = 0; i < 4; ++i) any = any || eligible[corner[i].idx()] >= 0;
+    quads_with_eligible_corner += any ? 1 : 0;
+    for (int i = 0; i < 2; ++i) {
+      const Vertex p = corner[i], q = corner[i + 2];
+      const int a = eligible[p.idx()], b = eligible[q.idx()];
+      if (a >= 0 && b >= 0 && a != b && !in_cycle[p.idx()] && !in_cycle[q.idx()])
+        boost::add_edge(std::size_t(a), std::size_t(b), diagonal);
+    }
+  }
+  // The independent set splits into its part on the cycles and its part on the rest.
+  const std::size_t site_bound = cycle_bound + outside_cycles - maximum_matching_size(diagonal);
+  return std::min({paired_bound, quads_with_eligible_corner, 2 * site_bound});
+}
+
+}  // namespace auxmesh::internal

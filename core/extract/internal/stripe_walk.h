@@ -1,0 +1,69 @@
+// Internal: the fixed halfedge walks between neighbouring bow ties, shared by the greedy search
+// and the global pairing. A bow tie is its shared halfedge h, oriented up its stripe, in its first
+// face q = face(h); with q = (a, b, c, d) and h = a->b, the next bow tie up the stripe lies across
+// q's side edge b->c, the one down across d->a, the neighbouring stripes across the opposite edges.
+#pragma once
+
+#include "core/mesh/mesh_types.h"
+
+#include <deque>
+#include <vector>
+
+namespace auxmesh::internal {
+
+// The shared halfedge of the next bow tie up the stripe, or a null halfedge at a border.
+inline Halfedge step_up(const Mesh& mesh, Halfedge h) {
+  const Halfedge side = mesh.opposite(mesh.next(h));
+  return mesh.is_border(side) ? Halfedge() : mesh.next(side);
+}
+
+// The shared halfedge of the next bow tie down the stripe, or a null halfedge at a border.
+inline Halfedge step_down(const Mesh& mesh, Halfedge h) {
+  const Halfedge side = mesh.opposite(mesh.prev(h));
+  return mesh.is_border(side) ? Halfedge() : mesh.prev(side);
+}
+
+// GETOPPOSITESIDENEIGHBOR for the neighbouring stripes: the bow tie whose face shares the
+// opposite edge of q (left) or of r = face(opposite(h)) (right), oriented like h.
+inline Halfedge stripe_left(const Mesh& mesh, Halfedge h) {
+  const Halfedge across = mesh.opposite(mesh.next(mesh.next(h)));
+  if (mesh.is_border(across)) return Halfedge();
+  return mesh.opposite(mesh.next(mesh.next(across)));
+}
+inline Halfedge stripe_right(const Mesh& mesh, Halfedge h) {
+  const Halfedge across = mesh.opposite(mesh.next(mesh.next(mesh.opposite(h))));
+  if (mesh.is_border(across)) return Halfedge();
+  return mesh.next(mesh.next(across));
+}
+
+// FINDBOWTIES: grows the stripe through each seed up and down until it closes or stops, then the
+// stripes beside each of its bow ties, breadth first (a queue instead of recursion, so deep
+// meshes cannot overflow the stack). `can_pair(h)` says whether the bow tie h may be added,
+// `pair(h)` adds it; `seeds` is consumed.
+template <class CanPair, class Pair>
+void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair) {
+  std::vector<Halfedge> stripe;
+  while (!seeds.empty()) {
+    const Halfedge s = seeds.front();
+    seeds.pop_front();
+    if (!can_pair(s)) continue;
+    stripe.clear();
+    pair(s);
+    stripe.push_back(s);
+    for (Halfedge h = step_up(mesh, s); can_pair(h); h = step_up(mesh, h)) {
+      pair(h);
+      stripe.push_back(h);
+    }
+    for (Halfedge h = step_down(mesh, s); can_pair(h); h = step_down(mesh, h)) {
+      pair(h);
+      stripe.push_back(h);
+    }
+    for (Halfedge h : stripe) {
+      const Halfedge left = stripe_left(mesh, h), right = stripe_right(mesh, h);
+      if (can_pair(left)) seeds.push_back(left);
+      if (can_pair(right)) seeds.push_back(right);
+    }
+  }
+}
+
+}  // namespace auxmesh::internal
