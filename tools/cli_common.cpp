@@ -29,6 +29,7 @@ std::string with_flags(const std::string& library_message) {
       {"grade", "--grade"},
       {"height_mm", "--height"},
       {"layer_height", "--layer-height"},
+      {"method", "--pairing"},
       {"opposite_attraction", "--opposite-attraction"},
       {"pair_face", "--pair-face"},
       {"restarts", "--restarts"},

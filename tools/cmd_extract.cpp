@@ -5,6 +5,7 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
 
 namespace auxmesh::cli {
 namespace {
@@ -13,16 +14,34 @@ struct ExtractCommand {
   std::filesystem::path input, output, report;
   ExtractOptions extract;
   MeshCheckOptions check;
+  std::string pairing = "global";
 
-  void run() const {
+  void run() {
+    extract.pairing.method = pairing == "greedy" ? PairingMethod::greedy : PairingMethod::global;
     check_output_path(input, output, {".obj", ".ply", ".off"});
     // Before any work: a report that cannot be written would fail the command after the mesh was.
     if (!report.empty()) check_output_path(input, report, {".json"});
     const Mesh quads = load_mesh(input, check);
     const ExtractResult result = extract_bow_ties(quads, extract);
     print_extraction_table(std::cerr, input.string(), result);
+    print_pairing_lines(result.pairing);
     write_mesh(result.bow_tie_mesh, output);
-    if (!report.empty()) write_report(report, extraction_report(result));
+    if (!report.empty()) {
+      nlohmann::json json = extraction_report(result);
+      json["pairing"] = to_string(result.pairing.method);
+      json["internally_paired_upper_bound"] = result.pairing.internally_paired_upper_bound;
+      json["greedy_paired_quads"] = result.pairing.greedy_paired_quads;
+      json["greedy_internally_paired_quads"] = result.pairing.greedy_internally_paired_quads;
+      write_report(report, json);
+    }
+  }
+
+  // The method, what greedy alone found, and the bound, below the table's counts.
+  static void print_pairing_lines(const PairingResult& r) {
+    std::cerr << "  pairing                  " << to_string(r.method) << " (greedy: " << r.greedy_paired_quads
+              << " paired, " << r.greedy_internally_paired_quads << " internally paired)\n"
+              << "  internally paired bound  " << r.internally_paired_upper_bound
+              << " (no pairing internally pairs more)\n";
   }
 };
 
@@ -35,6 +54,9 @@ void add_extract(CLI::App& app) {
   sub->add_flag("--allow-non-quads", command->check.allow_non_quads,
                 "accept triangles and other polygons; they become gap faces");
   add_extract_options(*sub, command->extract);
+  sub->add_option("--pairing", command->pairing, "greedy (the paper's search) or global (greedy, then improved)")
+      ->check(CLI::IsMember({"greedy", "global"}))
+      ->capture_default_str();
   sub->callback([command] { command->run(); });
 }
 

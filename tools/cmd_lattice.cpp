@@ -57,6 +57,7 @@ struct LatticeCommand {
   bool ascii = false;
   bool as_is = false;
   std::string narrow = "fill";
+  std::string pairing = "global";
 
   void run() {
     check_output_path(input, output, {".stl", ".3mf", ".obj", ".off", ".ply"});
@@ -64,6 +65,7 @@ struct LatticeCommand {
     if (size && !(*size > 0 && std::isfinite(*size))) throw InvalidInputError("--size must be a positive number of mm");
     if (scale && !(*scale > 0 && std::isfinite(*scale))) throw InvalidInputError("--scale must be a positive factor");
     lattice.narrow_faces = narrow == "clamp" ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
+    extract.pairing.method = pairing == "greedy" ? PairingMethod::greedy : PairingMethod::global;
     if (isatty(STDERR_FILENO))
       lattice.progress = [](const std::string& stage) { std::cerr << "  ... " << stage << "\n"; };
 
@@ -199,6 +201,9 @@ void add_lattice(CLI::App& app) {
   sub->add_flag("--as-is", command->as_is, "struts along every edge of the mesh as it is, without extraction")
       ->excludes(extract_all);
   add_extract_options(*sub, command->extract);
+  sub->add_option("--pairing", command->pairing, "greedy (the paper's search) or global (greedy, then improved)")
+      ->check(CLI::IsMember({"greedy", "global"}))
+      ->capture_default_str();
   sub->callback([command] { command->run(); });
 }
 
