@@ -1,0 +1,149 @@
+// The global pairing and the upper bound: the paper's model counts kept, never below greedy
+// (paired and internally paired) on the models and on every quad and quad-dominant mesh of
+// ../shared/data, the bound never below any result, the same output for the same seed, and a
+// valid bow tie mesh.
+#include "core/extract/extract_bow_ties.h"
+#include "core/extract/internal/bow_tie_corners.h"
+#include "core/extract/internal/global_pairing.h"
+
+#include "core/mesh/mesh_check.h"
+#include "core/mesh/mesh_topology.h"
+#include "core/mesh/models.h"
+#include "io/read_mesh.h"
+#include "tests/support/expectations.h"
+#include "tests/support/files.h"
+
+#include <CGAL/boost/graph/helpers.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace auxmesh {
+namespace {
+
+using test::expect_valid_bow_tie_mesh;
+
+PairingResult pair_with(Mesh quads, PairingMethod method, std::uint64_t seed = 1) {
+  PairingOptions options;
+  options.method = method;
+  options.seed = seed;
+  return find_bow_tie_pairing(quads, options).counts();
+}
+
+void expect_global_not_below_greedy(const Mesh& quads, std::uint64_t seed) {
+  const PairingResult greedy = pair_with(quads, PairingMethod::greedy, seed);
+  const PairingResult global = pair_with(quads, PairingMethod::global, seed);
+  EXPECT_GE(global.paired_quads, greedy.paired_quads);
+  EXPECT_GE(global.internally_paired_quads, greedy.internally_paired_quads);
+  EXPECT_EQ(global.greedy_paired_quads, greedy.paired_quads);
+  EXPECT_EQ(global.greedy_internally_paired_quads, greedy.internally_paired_quads);
+  EXPECT_GE(global.internally_paired_upper_bound, global.internally_paired_quads);
+  EXPECT_EQ(global.internally_paired_upper_bound, greedy.internally_paired_upper_bound);
+}
+
+// The paper's Table 2 stays as it was: goblet 896 / 896 / 896, vase 2784 / 2784 / 2752, and on
+// the vase the bound shows that 2752 is the best any pairing can do.
+TEST(GlobalPairing, goblet_and_vase_keep_the_papers_counts) {
+  const PairingResult goblet = pair_with(make_goblet(), PairingMethod::global);
+  EXPECT_EQ(goblet.quads, 896u);
+  EXPECT_EQ(goblet.paired_quads, 896u);
+  EXPECT_EQ(goblet.internally_paired_quads, 896u);
+  EXPECT_EQ(goblet.internally_paired_upper_bound, 896u);
+  const PairingResult vase = pair_with(make_vase(), PairingMethod::global);
+  EXPECT_EQ(vase.quads, 2784u);
+  EXPECT_EQ(vase.paired_quads, 2784u);
+  EXPECT_EQ(vase.internally_paired_quads, 2752u);
+  EXPECT_EQ(vase.internally_paired_upper_bound, 2752u);
+}
+
+TEST(GlobalPairing, is_the_default_and_reports_itself) {
+  EXPECT_EQ(PairingOptions{}.method, PairingMethod::global);
+  EXPECT_EQ(pair_with(make_goblet(), PairingMethod::global).method, PairingMethod::global);
+  EXPECT_EQ(pair_with(make_goblet(), PairingMethod::greedy).method, PairingMethod::greedy);
+  EXPECT_STREQ(to_string(PairingMethod::greedy), "greedy");
+  EXPECT_STREQ(to_string(PairingMethod::global), "global");
+}
+
+TEST(GlobalPairing, regular_torus_stays_all_paired) {
+  for (auto [W, H] : {std::pair{8, 6}, std::pair{32, 28}}) {
+    const Mesh quads = make_torus(W, H);
+    const ExtractResult r = extract_bow_ties(quads);
+    EXPECT_EQ(r.pairing.paired_quads, std::size_t(W * H));
+    EXPECT_EQ(r.pairing.internally_paired_quads, std::size_t(W * H));
+    EXPECT_EQ(r.pairing.internally_paired_upper_bound, std::size_t(W * H));
+    EXPECT_EQ(r.gap_faces, 0u);
+  }
+}
+
+// Every built-in model at a few sizes, odd ones included (where columns cannot all pair).
+TEST(GlobalPairing, models_never_below_greedy_nor_above_the_bound) {
+  for (const std::string& name : model_names())
+    for (auto [w, h] : {std::pair{6, 4}, std::pair{7, 5}, std::pair{9, 7}})
+      for (std::uint64_t seed : {1u, 2u}) {
+        SCOPED_TRACE(name + " " + std::to_string(w) + "x" + std::to_string(h) + " seed " + std::to_string(seed));
+        const Mesh quads = make_model(name, w, h);
+        expect_global_not_below_greedy(quads, seed);
+        ExtractOptions options;
+        options.pairing.seed = seed;
+        expect_valid_bow_tie_mesh(quads, extract_bow_ties(quads, options).bow_tie_mesh);
+      }
+}
+
+// The per-vertex count the local search uses agrees with the one the results are reported by.
+TEST(GlobalPairing, vertex_credits_add_up_to_the_internally_paired_count) {
+  for (const std::string& name : model_names()) {
+    Mesh quads = make_model(name, 7, 5);
+    const Pairing pairing = find_bow_tie_pairing(quads);
+    internal::BowTieUp up(quads.number_of_faces());
+    for (Face f : quads.faces()) up[f.idx()] = pairing.up(f);
+    std::vector<Halfedge> scratch;
+    std::size_t credited = 0;
+    for (Vertex v : quads.vertices()) credited += std::size_t(internal::internal_bow_tie_credit(quads, up, v, scratch));
+    EXPECT_EQ(credited, pairing.counts().internally_paired_quads) << name;
+  }
+}
+
+TEST(GlobalPairing, same_seed_same_pairing) {
+  const Mesh quads = make_model(model_names().front(), 9, 7);
+  for (std::uint64_t seed : {1u, 5u}) {
+    Mesh a = quads, b = quads;
+    PairingOptions options;
+    options.seed = seed;
+    const Pairing pa = find_bow_tie_pairing(a, options), pb = find_bow_tie_pairing(b, options);
+    EXPECT_EQ(pa.counts().internally_paired_quads, pb.counts().internally_paired_quads);
+    EXPECT_EQ(pa.counts().global_moves, pb.counts().global_moves);
+    for (Face f : a.faces()) EXPECT_EQ(pa.up(f), pb.up(f));
+  }
+}
+
+// ---------------------------------------------------------------- shared meshes (the manifest)
+
+class GlobalPairingSharedMesh : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GlobalPairingSharedMesh, never_below_greedy_and_keeps_a_valid_bow_tie_mesh) {
+  AUXMESH_SHARED_FILE_OR_SKIP(file, GetParam());
+  const Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string(), {.allow_non_quads = true});
+  for (std::uint64_t seed : {1u, 7u}) expect_global_not_below_greedy(quads, seed);
+
+  const ExtractResult r = extract_bow_ties(quads);
+  EXPECT_EQ(r.bow_tie_faces * 2, r.pairing.paired_quads);
+  bool all_quads = true;
+  for (Face f : quads.faces()) all_quads = all_quads && quads.degree(f) == 4;
+  if (all_quads) {
+    expect_valid_bow_tie_mesh(quads, r.bow_tie_mesh);
+  } else {  // as ExtractQuadDominantMesh: the topology only (faces may fold next to non-quads)
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(r.bow_tie_mesh));
+    const TopologyStats before = topology_stats(quads), after = topology_stats(r.bow_tie_mesh);
+    EXPECT_EQ(after.components, before.components);
+    EXPECT_EQ(after.boundary_loops, before.boundary_loops);
+    EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, GlobalPairingSharedMesh,
+                         ::testing::ValuesIn(test::shared_meshes({"quad", "quad_dominant"})));
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GlobalPairingSharedMesh);
+
+}  // namespace
+}  // namespace auxmesh
