@@ -1,6 +1,8 @@
 // Benchmarks of the extraction (pairing search plus bow tie mesh), per restart, on generated
-// torus grids from 10^3 to 10^6 quads and on the real meshes in ../shared/data.
+// torus grids from 10^3 to 10^6 quads and on the real meshes in ../shared/data; the pairing
+// alone, greedy against global, on the real meshes and on a real mesh refined 1 to 4 times.
 //   ./build/auxmesh_bench --benchmark_filter=Extract
+//   ./build/auxmesh_bench --benchmark_filter=Pairing
 #include "core/extract/extract_bow_ties.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/models.h"
@@ -10,7 +12,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <utility>
 
 namespace auxmesh {
 namespace {
@@ -59,6 +63,70 @@ BENCHMARK_CAPTURE(BM_ExtractRealMesh, blub, std::string("blub_quadrangulated.obj
 BENCHMARK_CAPTURE(BM_ExtractRealMesh, horse, std::string("horse_quad.obj"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExtractRealMesh, bamboo_pen, std::string("bamboo_pen.obj"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExtractRealMesh, fandisk, std::string("fandisk_quads.off"))->Unit(benchmark::kMillisecond);
+
+// Each quad split into four through its edge midpoints and centre: the same singular vertices,
+// seams four times as long in quads, so that the pairing's time can be followed as the mesh grows.
+PolygonSoup split_quads(const PolygonSoup& soup) {
+  PolygonSoup out{soup.points, {}};
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> midpoint;
+  auto middle = [&](std::size_t a, std::size_t b) {
+    const auto key = std::minmax(a, b);
+    const auto [at, added] = midpoint.try_emplace(key, out.points.size());
+    if (added) {
+      const auto &p = soup.points[a], &q = soup.points[b];
+      out.points.push_back({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2});
+    }
+    return at->second;
+  };
+  for (const auto& f : soup.faces) {
+    if (f.size() != 4) {
+      out.faces.push_back(f);
+      continue;
+    }
+    std::array<double, 3> centre{0, 0, 0};
+    for (std::size_t v : f)
+      for (int k = 0; k < 3; ++k) centre[k] += soup.points[v][k] / 4;
+    const std::size_t c = out.points.size();
+    out.points.push_back(centre);
+    for (std::size_t i = 0; i < 4; ++i)
+      out.faces.push_back({f[i], middle(f[i], f[(i + 1) % 4]), c, middle(f[(i + 3) % 4], f[i])});
+  }
+  return out;
+}
+
+// The pairing search alone (16 restarts, the default), greedy or global, on a shared mesh split
+// state.range(0) times; counters: the counts and the bound.
+void BM_Pairing(benchmark::State& state, const std::string& name, PairingMethod method) {
+  const std::filesystem::path file = std::filesystem::path(AUXMESH_SHARED_DATA) / name;
+  if (!std::filesystem::exists(file)) {
+    state.SkipWithError(("missing " + file.string()).c_str());
+    return;
+  }
+  PolygonSoup soup = read_polygon_soup(file);
+  for (int k = 0; k < state.range(0); ++k) soup = split_quads(soup);
+  Mesh quads = build_checked_mesh(soup, name);
+  PairingOptions options;
+  options.method = method;
+  PairingResult counts;
+  // Every run overwrites the property maps the first one added.
+  for (auto _ : state) counts = find_bow_tie_pairing(quads, options).counts();
+  report_per_quad(state, quads.number_of_faces());
+  state.counters["paired"] = double(counts.paired_quads);
+  state.counters["internally_paired"] = double(counts.internally_paired_quads);
+  state.counters["bound"] = double(counts.internally_paired_upper_bound);
+}
+BENCHMARK_CAPTURE(BM_Pairing, horse_greedy, std::string("horse_quad.obj"), PairingMethod::greedy)
+    ->DenseRange(0, 3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pairing, horse_global, std::string("horse_quad.obj"), PairingMethod::global)
+    ->DenseRange(0, 3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pairing, blub_greedy, std::string("blub_quadrangulated.obj"), PairingMethod::greedy)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pairing, blub_global, std::string("blub_quadrangulated.obj"), PairingMethod::global)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace auxmesh
