@@ -189,7 +189,7 @@ Pairing find_bow_tie_pairing(Mesh& quads, const PairingOptions& options) {
   best.method = options.method;
   best.greedy_paired_quads = best.paired_quads;
   best.greedy_internally_paired_quads = best.internally_paired_quads;
-  best.internally_paired_upper_bound = internal::internally_paired_upper_bound(quads);
+  best.internally_paired_upper_bound = internal::internally_paired_upper_bound(quads, best_up);
 
   if (options.method == PairingMethod::global && face_count > 0) {
     BowTieUp improved = best_up;

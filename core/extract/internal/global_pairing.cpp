@@ -25,7 +25,7 @@ namespace auxmesh::internal {
 namespace {
 
 constexpr int max_passes = 8;              // each pass tries every ball; most meshes settle in 3 or 4
-constexpr int ball_radius = 3;             // in quads, around a lost quad
+constexpr int ball_radius = 3;             // in quads, around a lost quad (2 or 4 alone do no better)
 constexpr std::size_t seeds_per_ball = 8;  // bow ties beside a ball tried, each bringing its phase
 
 // Which corner of face f (paired, with canonical halfedge h) is its upper opposite-edge corner.
@@ -60,6 +60,9 @@ class GlobalPairing {
         vertex_stamp_(mesh.number_of_vertices(), 0),
         edge_stamp_(mesh.number_of_edges(), 0) {
     for (Face f : mesh.faces()) is_quad_[f.idx()] = mesh.degree(f) == 4;
+    // Internal bow ties form only at interior vertices of valence 4: the others are never counted.
+    may_carry_.assign(mesh.number_of_vertices(), 0);
+    for (Vertex v : mesh.vertices()) may_carry_[v.idx()] = !mesh.is_border(v) && mesh.degree(v) == 4;
   }
 
   GlobalPairingStats run(const std::vector<BowTieUp>& proposals) {
@@ -119,7 +122,7 @@ class GlobalPairing {
       for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
         if (vertex_stamp_[v.idx()] == stamp_) continue;
         vertex_stamp_[v.idx()] = stamp_;
-        counts.internally_paired += internal_bow_tie_credit(mesh_, up_, v, corners_);
+        if (may_carry_[v.idx()]) counts.internally_paired += internal_bow_tie_credit(mesh_, up_, v, corners_);
       }
     }
     return counts;
@@ -128,7 +131,9 @@ class GlobalPairing {
   // Keeps the region's new pairing if it is better than `before`; else puts back `saved_`.
   bool keep_if_better(const Counts& before) {
     ++stats_.tried_moves;
-    if (improves(before, region_counts())) {
+    bool same = true;  // then it cannot be better, and need not be counted
+    for (std::size_t i = 0; i < region_.size() && same; ++i) same = up_[region_[i].idx()] == saved_[i];
+    if (!same && improves(before, region_counts())) {
       ++stats_.accepted_moves;
       ++move_;
       for (Face f : region_) changed_at_[f.idx()] = move_;
@@ -159,11 +164,15 @@ class GlobalPairing {
           stack.push_back(n);
         }
       }
-      // Both pairings' partners of a differing quad differ too, and are its edge neighbours.
-      const Counts before = region_counts();
-      save_region();
-      for (Face f : region_) up_[f.idx()] = proposal[f.idx()];
-      keep_if_better(before);
+      // Both pairings' partners of a differing quad differ too, and are its edge neighbours. A
+      // part of more than half the quads is nearly the whole other restart, which lost to this
+      // one: not worth counting.
+      if (2 * region_.size() <= mesh_.number_of_faces()) {
+        const Counts before = region_counts();
+        save_region();
+        for (Face f : region_) up_[f.idx()] = proposal[f.idx()];
+        keep_if_better(before);
+      }
       done.insert(done.end(), region_.begin(), region_.end());  // marked until the sweep ends
       region_.clear();
     }
@@ -225,7 +234,9 @@ class GlobalPairing {
   bool lost(Face f) {
     if (!is_quad_[f.idx()]) return false;
     const Halfedge h = up_[f.idx()];
-    return h == Halfedge() || internal_bow_tie_credit(mesh_, up_, upper_opposite_corner(mesh_, f, h), corners_) == 0;
+    if (h == Halfedge()) return true;
+    const Vertex corner = upper_opposite_corner(mesh_, f, h);
+    return !may_carry_[corner.idx()] || internal_bow_tie_credit(mesh_, up_, corner, corners_) == 0;
   }
 
   // The region: quads within ball_radius steps of `center` (with their partners).
@@ -360,7 +371,7 @@ class GlobalPairing {
   const Mesh& mesh_;
   BowTieUp& up_;
   GlobalPairingStats stats_;
-  std::vector<char> is_quad_, in_region_;
+  std::vector<char> is_quad_, in_region_, may_carry_;
   std::vector<int> domain_;  // per face, as phase_domains() last labelled them
   std::vector<Face> region_, ring_, next_ring_;
   std::vector<Halfedge> saved_, corners_;

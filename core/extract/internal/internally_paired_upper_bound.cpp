@@ -21,9 +21,23 @@ namespace {
 
 using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
 
-std::size_t maximum_matching_size(const Graph& graph) {
-  std::vector<boost::graph_traits<Graph>::vertex_descriptor> mate(boost::num_vertices(graph));
-  boost::edmonds_maximum_cardinality_matching(graph, mate.data());
+using Mate = std::vector<boost::graph_traits<Graph>::vertex_descriptor>;
+// Up to this many graph vertices a matching is made maximum; above, at most capped_augmentations
+// augmenting paths are added, as each is a search of the whole graph (quadratic otherwise: 55 s
+// for the 153 000 quads of horse split three times).
+constexpr std::size_t exact_up_to = 20000;
+constexpr std::size_t capped_augmentations = 64;
+
+// The size of a matching of `graph`: `mate`, an initial matching, improved by augmenting paths
+// (Edmonds). Any matching keeps the bounds valid; a maximum one makes them tightest.
+std::size_t matching_size(const Graph& graph, Mate& mate) {
+  boost::edmonds_augmenting_path_finder<Graph, boost::graph_traits<Graph>::vertex_descriptor*,
+                                        boost::property_map<Graph, boost::vertex_index_t>::type>
+      finder(graph, mate.data(), boost::get(boost::vertex_index, graph));
+  const std::size_t cap = boost::num_vertices(graph) <= exact_up_to ? boost::num_vertices(graph) : capped_augmentations;
+  for (std::size_t k = 0; k < cap && finder.augment_matching(); ++k) {
+  }
+  finder.get_current_matching(mate.data());
   return boost::matching_size(graph, mate.data());
 }
 
@@ -31,14 +45,22 @@ bool is_quad(const Mesh& mesh, Face f) { return f != Face() && mesh.degree(f) ==
 
 }  // namespace
 
-std::size_t internally_paired_upper_bound(const Mesh& mesh) {
+std::size_t internally_paired_upper_bound(const Mesh& mesh, const BowTieUp& pairing) {
   // Quads that share an edge.
   Graph dual(mesh.number_of_faces());
   for (Edge e : mesh.edges()) {
     const Face f = mesh.face(mesh.halfedge(e, 0)), g = mesh.face(mesh.halfedge(e, 1));
     if (is_quad(mesh, f) && is_quad(mesh, g) && f != g) boost::add_edge(f.idx(), g.idx(), dual);
   }
-  const std::size_t paired_bound = 2 * maximum_matching_size(dual);
+  // The pairing is a matching already, most often a maximum one or close to it.
+  Mate dual_mate(mesh.number_of_faces(), boost::graph_traits<Graph>::null_vertex());
+  for (Face f : mesh.faces()) {
+    const Halfedge h = pairing[f.idx()];
+    if (h == Halfedge()) continue;
+    const Face q = mesh.face(h), r = mesh.face(mesh.opposite(h));
+    dual_mate[f.idx()] = (q == f ? r : q).idx();
+  }
+  const std::size_t paired_bound = 2 * matching_size(dual, dual_mate);
 
   // Vertices where an internal bow tie can form, numbered.
   std::vector<int> eligible(mesh.number_of_vertices(), -1);
@@ -89,7 +111,10 @@ std::size_t internally_paired_upper_bound(const Mesh& mesh) {
     }
   }
   // The independent set splits into its part on the cycles and its part on the rest.
-  const std::size_t site_bound = cycle_bound + outside_cycles - maximum_matching_size(diagonal);
+  Mate diagonal_mate(static_cast<std::size_t>(eligible_count), boost::graph_traits<Graph>::null_vertex());
+  boost::extra_greedy_matching<Graph, boost::graph_traits<Graph>::vertex_descriptor*>::find_matching(
+      diagonal, diagonal_mate.data());
+  const std::size_t site_bound = cycle_bound + outside_cycles - matching_size(diagonal, diagonal_mate);
   return std::min({paired_bound, quads_with_eligible_corner, 2 * site_bound});
 }
 
