@@ -26,7 +26,7 @@ namespace {
 
 constexpr int max_passes = 8;              // each pass tries every ball; most meshes settle in 3 or 4
 constexpr int ball_radius = 3;             // in quads, around a lost quad (2 or 4 alone do no better)
-constexpr std::size_t seeds_per_ball = 8;  // bow ties beside a ball tried, each bringing its phase
+constexpr std::size_t seeds_per_ball = 4;  // bow ties beside a ball tried (8: 1% more, 1.6x slower)
 
 // Which corner of face f (paired, with canonical halfedge h) is its upper opposite-edge corner.
 Vertex upper_opposite_corner(const Mesh& mesh, Face f, Halfedge h) {
