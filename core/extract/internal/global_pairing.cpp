@@ -239,6 +239,13 @@ class GlobalPairing {
     return !may_carry_[corner.idx()] || internal_bow_tie_credit(mesh_, up_, corner, corners_) == 0;
   }
 
+  // Whether a corner of f cannot carry an internal bow tie.
+  bool near_singular(Face f) const {
+    for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_))
+      if (!may_carry_[v.idx()]) return true;
+    return false;
+  }
+
   // The region: quads within ball_radius steps of `center` (with their partners).
   void ball_around(Face center) {
     ring_.assign(1, center);
@@ -286,6 +293,14 @@ class GlobalPairing {
           regrow_from({around[t * around.size() / tries]});
           kept = keep_if_better(before);
         }
+        // Next to a vertex without internal bow ties (singular, border), stripes of two phases
+        // may have to meet there: two seeds at once, far apart around the ball (all pairs of the
+        // four, or pairs everywhere, cost more and do no better).
+        if (near_singular(center))
+          for (std::size_t t = 0; 2 * t < tries && !kept; ++t) {
+            regrow_from({around[t * around.size() / tries], around[(2 * t + tries) * around.size() / (2 * tries)]});
+            kept = keep_if_better(before);
+          }
         tried_at_[center.idx()] = move_ + 1;  // changes from now on count as after the try
       }
       clear_region();
