@@ -72,6 +72,7 @@ class GlobalPairing {
       const std::size_t accepted = stats_.accepted_moves;
       ball_moves();
       domain_moves();
+      orientation_moves();
       if (stats_.accepted_moves == accepted) break;
     }
     return stats_;
@@ -303,6 +304,21 @@ class GlobalPairing {
           }
         tried_at_[center.idx()] = move_ + 1;  // changes from now on count as after the try
       }
+      clear_region();
+    }
+  }
+
+  // A bow tie credits the quads below an internal bow tie along its orientation; where stripes
+  // were grown from different seeds, turning one bow tie around can credit a quad more.
+  void orientation_moves() {
+    for (Face f : mesh_.faces()) {
+      const Halfedge h = up_[f.idx()];
+      if (h == Halfedge() || mesh_.face(h) != f || !(lost(f) || lost(partner(f)))) continue;
+      add_to_region(f);
+      const Counts before = region_counts();
+      save_region();
+      pair(mesh_.opposite(h));
+      keep_if_better(before);
       clear_region();
     }
   }
