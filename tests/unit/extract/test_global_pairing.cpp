@@ -12,6 +12,7 @@
 #include "io/read_mesh.h"
 #include "tests/support/expectations.h"
 #include "tests/support/files.h"
+#include "tests/support/random_quad_mesh.h"
 
 #include <CGAL/boost/graph/helpers.h>
 #include <gtest/gtest.h>
@@ -114,6 +115,23 @@ TEST(GlobalPairing, same_seed_same_pairing) {
     EXPECT_EQ(pa.counts().internally_paired_quads, pb.counts().internally_paired_quads);
     EXPECT_EQ(pa.counts().global_moves, pb.counts().global_moves);
     for (Face f : a.faces()) EXPECT_EQ(pa.up(f), pb.up(f));
+  }
+}
+
+// Random valid quad meshes (singular vertices, holes, any genus, several components): never below
+// greedy, never above the bound, and the bow tie mesh keeps the topology.
+TEST(GlobalPairing, random_quad_meshes_never_below_greedy_nor_above_the_bound) {
+  for (std::uint64_t seed = 0; seed < 500; ++seed) {
+    const test::RandomQuadMesh random = test::random_quad_mesh(seed, 200);
+    SCOPED_TRACE(random.description);
+    const Mesh quads = build_checked_mesh(random.soup, random.description);
+    expect_global_not_below_greedy(quads, seed);
+    const ExtractResult r = extract_bow_ties(quads);
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(r.bow_tie_mesh));
+    const TopologyStats before = topology_stats(quads), after = topology_stats(r.bow_tie_mesh);
+    EXPECT_EQ(after.components, before.components);
+    EXPECT_EQ(after.boundary_loops, before.boundary_loops);
+    EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
   }
 }
 
