@@ -11,7 +11,10 @@
 //    upper corner) is unpaired and re-grown from one bow tie beside it at a time, so that its
 //    stripes, in their phase, run through; then what is left is paired as the greedy's second
 //    pass does. This moves a seam sideways where that shortens it or takes it onto singular
-//    vertices and borders, where it costs less.
+//    vertices and borders, where it costs less. Next to those, from two bow ties at once;
+//  - phase domains: the islands of another phase that balls leave are re-grown whole from a
+//    neighbouring domain;
+//  - orientation: a bow tie next to a lost quad is turned around if that credits more quads.
 // A move is kept only if, counted at the vertices of its region, it improves the counts.
 #include "core/extract/internal/global_pairing.h"
 

@@ -1,5 +1,6 @@
-// Internal: the global pairing, a local search over whole phase domains and small balls of
-// quads, seeded by the greedy search's pairing (docs/method.md, "The global pairing").
+// Internal: the global pairing, a local search over regions of quads (parts where two pairings
+// differ, balls around lost quads, phase domains), seeded by the greedy search's pairing
+// (docs/method.md, "The global pairing").
 #pragma once
 
 #include "core/extract/internal/bow_tie_corners.h"
@@ -18,11 +19,12 @@ struct GlobalPairingStats {
 
 // Improves `up`, a pairing of `mesh`, in place. A move replaces the pairing on a region: by that
 // of one of the `proposals` (other pairings, e.g. the greedy search's other restarts) on a
-// connected part where the two differ, or by the stripes of one neighbouring phase domain grown
-// into a whole domain or a small ball of quads around a gap. A move is kept only when, counted
-// at the region's vertices, internally paired quads increase and paired quads do not decrease
-// (or paired increase and internally paired do not decrease), so neither count can fall below
-// the starting pairing's. Deterministic: the same input gives the same output.
+// connected part where the two differ; by stripes grown from bow ties just outside into a ball
+// of quads around a lost quad or into a whole phase domain; or one bow tie turned around. A
+// move is kept only when, counted at the region's vertices, internally paired quads increase
+// and paired quads do not decrease (or paired increase and internally paired do not decrease),
+// so neither count can fall below the starting pairing's. Deterministic: the same input gives
+// the same output.
 // \pre `up` and the proposals pair only edge-adjacent quads of `mesh`, the same halfedge on both faces.
 GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals);
 
