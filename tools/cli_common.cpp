@@ -114,6 +114,16 @@ void print_remesh_table(std::FILE* out, const std::string& name, const RemeshRes
   std::fprintf(out, "\n");
 }
 
+RemeshResult remesh_before_extraction(const Mesh& mesh, double cell, const std::string& name, double scale,
+                                      const std::string& why) {
+  std::fprintf(stderr, "%s: %s: remeshed to quads at a %g mm cell first\n", name.c_str(), why.c_str(), cell);
+  RemeshOptions options;
+  options.cell = cell;
+  RemeshResult result = remesh_to_quads(mesh, options);
+  print_remesh_table(stderr, name, result, scale);
+  return result;
+}
+
 void check_size_and_scale(std::optional<double> size, std::optional<double> scale) {
   if (size && !(*size > 0 && std::isfinite(*size))) throw InvalidInputError("--size must be a positive number of mm");
   if (scale && !(*scale > 0 && std::isfinite(*scale))) throw InvalidInputError("--scale must be a positive factor");

@@ -43,6 +43,15 @@ void print_remesh_table(std::FILE* out, const std::string& name, const RemeshRes
 // command line's flag for each (--shared-attraction) in their place, for the user.
 std::string with_flags(const std::string& library_message);
 
+// The bow tie width a remeshed input gets when no --cell is given: quads eight struts tall, so
+// that on a regular grid each waist (a quarter of the quad height) is two struts wide and its
+// hole one strut wide.
+inline constexpr double default_cell_per_strut_width = 16;
+
+// Remeshes `mesh` to quads at bow tie width `cell` and prints what was done and why.
+RemeshResult remesh_before_extraction(const Mesh& mesh, double cell, const std::string& name, double scale,
+                                      const std::string& why);
+
 // Refuses a --size or --scale that is not a positive finite number.
 void check_size_and_scale(std::optional<double> size, std::optional<double> scale);
 

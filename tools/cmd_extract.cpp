@@ -1,10 +1,17 @@
 // auxmesh extract IN -o OUT: quad mesh -> bow tie mesh.
+#include "core/lattice/lattice.h"
+#include "core/mesh/errors.h"
+#include "core/mesh/mesh_measures.h"
+#include "io/read_mesh.h"
 #include "io/write_mesh.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace auxmesh::cli {
@@ -15,13 +22,33 @@ struct ExtractCommand {
   ExtractOptions extract;
   MeshCheckOptions check;
   std::string pairing = "global";
+  std::optional<double> cell;
 
   void run() {
     extract.pairing.method = pairing == "greedy" ? PairingMethod::greedy : PairingMethod::global;
     check_output_path(input, output, {".obj", ".ply", ".off"});
     // Before any work: a report that cannot be written would fail the command after the mesh was.
     if (!report.empty()) check_output_path(input, report, {".json"});
-    const Mesh quads = load_mesh(input, check);
+    if (cell && !(*cell > 0 && std::isfinite(*cell))) throw InvalidInputError("--cell must be a positive length");
+    const PolygonSoup soup = read_polygon_soup(input);
+    std::size_t non_quads = 0;
+    for (const auto& f : soup.faces) non_quads += f.size() != 4 ? 1 : 0;
+    std::optional<RemeshResult> remeshed;
+    Mesh quads;
+    if (cell || (non_quads > 0 && !check.allow_non_quads)) {
+      const Mesh surface = build_checked_mesh(soup, input.string(), {.allow_non_quads = true, .require_quads = false});
+      // Without a print size the input's units are taken as mm (as STL files have them); a model
+      // smaller than eight default cells gets eight cells along its longest side instead.
+      double c = cell.value_or(default_cell_per_strut_width * LatticeOptions{}.strut_width);
+      if (!cell) c = std::min(c, longest_side(surface) / 8);
+      const std::string why = cell ? "--cell"
+                                   : std::to_string(non_quads) + " of " + std::to_string(soup.faces.size()) +
+                                         " faces are not quads (--allow-non-quads keeps them as gap faces)";
+      remeshed = remesh_before_extraction(surface, c, input.string(), 1.0, why);
+      quads = std::move(remeshed->quads);
+    } else {
+      quads = build_checked_mesh(soup, input.string(), check);
+    }
     const ExtractResult result = extract_bow_ties(quads, extract);
     print_extraction_table(std::cerr, input.string(), result);
     print_pairing_lines(result.pairing);
@@ -32,6 +59,7 @@ struct ExtractCommand {
       json["internally_paired_upper_bound"] = result.pairing.internally_paired_upper_bound;
       json["greedy_paired_quads"] = result.pairing.greedy_paired_quads;
       json["greedy_internally_paired_quads"] = result.pairing.greedy_internally_paired_quads;
+      if (remeshed) json["remesh"] = remesh_report(*remeshed, 1.0);
       write_report(report, json);
     }
   }
@@ -53,6 +81,9 @@ void add_extract(CLI::App& app) {
   sub->add_option("--report", command->report, "write the counts as JSON to this file");
   sub->add_flag("--allow-non-quads", command->check.allow_non_quads,
                 "accept triangles and other polygons; they become gap faces");
+  sub->add_option("--cell", command->cell,
+                  "remesh to quads first, at this bow tie width (model units); triangle and quad-dominant "
+                  "meshes are remeshed anyway, at 12.8 or an eighth of the model's longest side");
   add_extract_options(*sub, command->extract);
   sub->add_option("--pairing", command->pairing, "greedy (the paper's search) or global (greedy, then improved)")
       ->check(CLI::IsMember({"greedy", "global"}))

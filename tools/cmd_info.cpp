@@ -21,6 +21,7 @@ namespace {
 struct InfoArguments {
   std::string input;
   bool allow_non_quads = false;
+  bool quality = false;     // also the quad mesh measures (valences, edges, corners)
   std::string distance_to;  // a surface to measure the distance to (e.g. what was remeshed)
 };
 
@@ -68,6 +69,7 @@ void run_info(const InfoArguments& arguments) {
             << "Euler characteristic: " << stats.euler_characteristic << "\n"
             << "genus: " << stats.genus << "\n"
             << "auxmesh extract can process it" << (arguments.allow_non_quads ? " with --allow-non-quads" : "") << "\n";
+  if (!arguments.quality && arguments.distance_to.empty()) return;
   const QuadMeshQuality quality = measure_quad_mesh(mesh);
   std::printf("irregular vertices: %zu (regular fraction %.4f)\nedge length: mean %g, min %g, max %g\n",
               quality.irregular_vertices, quality.regular_fraction, quality.edge_mean, quality.edge_min,
@@ -89,8 +91,11 @@ void add_info(CLI::App& app) {
   info->add_option("IN", arguments->input, "mesh file (.obj, .off, .ply, .stl)")->required();
   info->add_flag("--allow-non-quads", arguments->allow_non_quads,
                  "accept faces that are not quads (as `auxmesh extract --allow-non-quads` does)");
-  info->add_option("--distance-to", arguments->distance_to,
-                   "also print the two-sided Hausdorff and mean distance to this surface (e.g. the mesh remeshed)");
+  info->add_flag("--quality", arguments->quality,
+                 "also print irregular vertices, edge lengths and corner angles (as remesh reports them)");
+  info->add_option(
+      "--distance-to", arguments->distance_to,
+      "also print those and the two-sided Hausdorff and mean distance to this surface (e.g. the mesh remeshed)");
   info->callback([arguments] { run_info(*arguments); });
 }
 

@@ -46,6 +46,7 @@ struct LatticeCommand {
   bool as_is = false;
   std::string narrow = "fill";
   std::string pairing = "global";
+  std::optional<double> cell;
 
   void run() {
     check_output_path(input, output, {".stl", ".3mf", ".obj", ".off", ".ply"});
@@ -60,15 +61,27 @@ struct LatticeCommand {
     const PolygonSoup soup = read_polygon_soup(input);
     std::size_t non_quads = 0;
     for (const auto& f : soup.faces) non_quads += f.size() != 4 ? 1 : 0;
-    const Route route = as_is ? Route::as_is : check.allow_non_quads ? Route::extract : route_of(soup, non_quads);
-    if (route == Route::needs_remeshing)
-      throw InvalidInputError(
-          input.string() + ": a triangle mesh (" + std::to_string(soup.faces.size() - non_quads) + " of " +
-          std::to_string(soup.faces.size()) +
-          " faces are not quads): bow ties pair quads, so remesh it to quads first (e.g. "
-          "QuadriFlow or Instant Meshes), or give --as-is for struts along its edges (not auxetic)");
+    Route route = as_is ? Route::as_is : check.allow_non_quads ? Route::extract : route_of(soup, non_quads);
     Mesh mesh = build_checked_mesh(soup, input.string(), {.allow_non_quads = true, .require_quads = false});
     const auto start = std::chrono::steady_clock::now();
+    // Triangle and quad-dominant meshes, and any mesh with --cell, are remeshed to quads at the
+    // print size first, so that the cell is in mm there.
+    const bool remesh = !as_is && (cell || route == Route::needs_remeshing ||
+                                   (route == Route::extract && non_quads > 0 && !check.allow_non_quads));
+    double factor = 1.0;
+    std::optional<RemeshResult> remeshed;
+    if (remesh) {
+      if (cell && !(*cell > 0 && std::isfinite(*cell))) throw InvalidInputError("--cell must be a positive length");
+      factor = scale_mesh(mesh, size, scale);
+      const double c = cell.value_or(default_cell_per_strut_width * lattice.strut_width);
+      const std::string why = cell ? "--cell"
+                                   : std::to_string(non_quads) + " of " + std::to_string(soup.faces.size()) +
+                                         " faces are not quads (--allow-non-quads keeps them as gap faces)";
+      remeshed = remesh_before_extraction(mesh, c, input.string(), factor, why);
+      mesh = remeshed->quads;
+      route = Route::extract;
+      non_quads = 0;
+    }
     std::optional<ExtractResult> extracted;
     if (route == Route::extract) {
       if (non_quads > 0)
@@ -81,7 +94,7 @@ struct LatticeCommand {
       std::cerr << input.string() << ": " << (as_is ? "--as-is" : "not a quad mesh") << ": its "
                 << mesh.number_of_faces() << " faces are taken as they are (every edge a strut)\n";
     }
-    const double factor = scale_mesh(mesh, size, scale);
+    if (!remesh) factor = scale_mesh(mesh, size, scale);
     check_extent(longest_side(mesh));
     const LatticeResult result = build_lattice(mesh, lattice);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -89,7 +102,25 @@ struct LatticeCommand {
     write.ascii_stl = ascii;
     write_mesh(result.solid, output, write);
     print_summary(result, factor, seconds);
-    if (!report.empty()) write_report(report, lattice_report(extracted, result, factor, seconds));
+    if (extracted && !remesh) hint_cell_if_mostly_filled(result, extracted->bow_tie_mesh.number_of_faces());
+    if (!report.empty()) {
+      nlohmann::json j = lattice_report(extracted, result, factor, seconds);
+      if (remeshed) j["remesh"] = remesh_report(*remeshed, factor);
+      write_report(report, j);
+    }
+  }
+
+  // Faces filled because their holes could not open: when that is most of them, the cells are too
+  // small for the struts, and remeshing at the default cell would open them.
+  void hint_cell_if_mostly_filled(const LatticeResult& r, std::size_t faces) const {
+    std::size_t filled = 0;
+    for (const Repair& repair : r.repairs)
+      if (std::string(to_string(repair.action)).rfind("filled_", 0) == 0) filled += repair.count;
+    if (2 * filled > faces)
+      std::fprintf(stderr,
+                   "hint: %zu of %zu bow tie faces are filled (cells too small for %g mm struts): --cell %g remeshes "
+                   "to cells that open\n",
+                   filled, faces, lattice.strut_width, default_cell_per_strut_width * lattice.strut_width);
   }
 
   // Struts as wide as the whole model leave no lattice, and beyond a kilometre (no printer) the
@@ -187,6 +218,10 @@ void add_lattice(CLI::App& app) {
                                     "extract even when fewer than half the faces are quads (non-quads become gaps)");
   sub->add_flag("--as-is", command->as_is, "struts along every edge of the mesh as it is, without extraction")
       ->excludes(extract_all);
+  sub->add_option("--cell", command->cell,
+                  "remesh to quads first, at this bow tie width in mm at the print size; triangle and quad-dominant "
+                  "meshes are remeshed anyway, at 16 strut widths")
+      ->excludes("--as-is");
   add_extract_options(*sub, command->extract);
   sub->add_option("--pairing", command->pairing, "greedy (the paper's search) or global (greedy, then improved)")
       ->check(CLI::IsMember({"greedy", "global"}))

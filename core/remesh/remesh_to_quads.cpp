@@ -74,10 +74,7 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
   if (!(area > 0)) throw InvalidInputError("the mesh has no area to remesh");
   // A pair of equilateral triangles of side L split in four gives quads of side L/2 and area
   // (sqrt(3)/8) L^2: so L is the cell (the bow tie is two quads wide).
-  const double edge = options.cell ? *options.cell : std::sqrt(8 * area / (std::sqrt(3.0) * double(*options.quads)));
-  result.cell = edge;
-  result.target_edge = edge / 2;
-  result.small_components = count_small_components(reference, edge);
+  double edge = options.cell ? *options.cell : std::sqrt(8 * area / (std::sqrt(3.0) * double(*options.quads)));
 
   // Isotropic triangles of side `edge`, boundary and sharp edges kept as polylines (their
   // vertices are not relaxed along them: CGAL 5.5 then leaves needles where polylines meet).
@@ -88,9 +85,25 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
     if (constrained[e]) ++result.sharp_edges;
     if (triangles.is_border(e)) constrained[e] = true;
   }
-  PMP::isotropic_remeshing(
-      faces(triangles), edge, triangles,
-      CGAL::parameters::number_of_iterations(4).edge_is_constrained_map(constrained).number_of_relaxation_steps(2));
+  const auto remesh_triangles = [&] {
+    PMP::isotropic_remeshing(
+        faces(triangles), edge, triangles,
+        CGAL::parameters::number_of_iterations(4).edge_is_constrained_map(constrained).number_of_relaxation_steps(2));
+  };
+  remesh_triangles();
+  // Asked for a number of quads: CGAL's edges come out shorter than the target on average, and
+  // each triangle makes two quads; one more pass at the corrected length (from the first pass's
+  // triangles, whose constrained edges stay marked) lands within ~10%.
+  if (options.quads) {
+    const double predicted = 2.0 * double(triangles.number_of_faces());
+    if (std::abs(predicted - double(*options.quads)) > 0.1 * double(*options.quads)) {
+      edge *= std::sqrt(predicted / double(*options.quads));
+      remesh_triangles();
+    }
+  }
+  result.cell = edge;
+  result.target_edge = edge / 2;
+  result.small_components = count_small_components(reference, edge);
   triangles.collect_garbage();
   std::vector<bool> feature(triangles.number_of_edges(), false);
   std::vector<bool> feature_point(triangles.number_of_vertices(), false);

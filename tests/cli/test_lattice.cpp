@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <iostream>
 #include <tuple>
 #include <utility>
 
@@ -126,24 +127,45 @@ INSTANTIATE_TEST_SUITE_P(SharedData, CliLatticeOfSharedMesh,
                                             ::testing::ValuesIn(sizes_mm())));
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CliLatticeOfSharedMesh);  // without the shared data
 
-// Broken meshes are refused and triangle meshes sent to remeshing: one line naming the file,
-// exit code 1, nothing written.
-TEST(CliLattice, refuses_every_broken_and_triangle_mesh_of_the_manifest) {
+// Broken meshes are refused: one line naming the file, exit code 1, nothing written.
+TEST(CliLattice, refuses_every_broken_mesh_of_the_manifest) {
   AUXMESH_SHARED_FILE_OR_SKIP(folder_path, "manifest.tsv");
   ScratchFolder folder;
   const auto out = folder.file("lattice.stl");
-  for (const auto& [kinds, message] : {std::pair{std::string("broken"), std::string("")},
-                                       std::pair{std::string("triangle"), std::string("remesh it to quads first")}})
-    for (const std::string& name : test::shared_meshes({kinds})) {
-      const auto input = test::shared_data(name);
-      const auto result = run_auxmesh("lattice " + shell_quoted(input) + " -o " + shell_quoted(out));
-      EXPECT_EQ(result.exit_code, 1) << name << ": " << result.output;
-      EXPECT_EQ(result.output.rfind("auxmesh: " + input.string() + ": ", 0), 0u) << result.output;
-      EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
-      EXPECT_NE(result.output.find(message), std::string::npos) << result.output;
-      EXPECT_FALSE(std::filesystem::exists(out)) << name;
-    }
+  for (const std::string& name : test::shared_meshes({"broken"})) {
+    const auto input = test::shared_data(name);
+    const auto result = run_auxmesh("lattice " + shell_quoted(input) + " -o " + shell_quoted(out));
+    EXPECT_EQ(result.exit_code, 1) << name << ": " << result.output;
+    EXPECT_EQ(result.output.rfind("auxmesh: " + input.string() + ": ", 0), 0u) << result.output;
+    EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << name;
+  }
 }
+
+// Triangle meshes are remeshed to quads at the default cell (16 strut widths) and give a
+// printable lattice at 100 mm; the filled fraction is printed (docs/remesh.md has the figures).
+class CliLatticeOfTriangleMesh : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CliLatticeOfTriangleMesh, is_remeshed_and_printable) {
+  AUXMESH_SHARED_FILE_OR_SKIP(input, GetParam());
+  ScratchFolder folder;
+  const auto stl = folder.file("lattice.stl");
+  const nlohmann::json report = lattice(input, stl, "--size 100", folder);
+  ASSERT_FALSE(report.is_null());
+  expect_report_agrees(report, expect_printable_file(stl));
+  ASSERT_TRUE(report.contains("remesh")) << report.dump();
+  EXPECT_DOUBLE_EQ(report["remesh"]["cell_mm"].get<double>(), 16 * 0.8);
+  EXPECT_EQ(report["remesh"]["euler_characteristic"][0], report["remesh"]["euler_characteristic"][1]);
+  std::size_t filled = 0;
+  for (const auto& repair : report["repairs"])
+    if (repair["action"].get<std::string>().rfind("filled_", 0) == 0) filled += repair["count"].get<std::size_t>();
+  const std::size_t faces = report["bow_ties"].get<std::size_t>() + report["internal_bow_ties"].get<std::size_t>() +
+                            report["gap_faces"].get<std::size_t>();
+  std::cout << GetParam() << ": " << filled << " of " << faces << " faces filled at 100 mm\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, CliLatticeOfTriangleMesh, ::testing::ValuesIn(test::shared_meshes({"triangle"})));
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CliLatticeOfTriangleMesh);
 
 TEST(CliLattice, goblet_keeps_the_pairing_counts_sizes_and_one_part) {
   ScratchFolder folder;

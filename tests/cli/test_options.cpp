@@ -210,18 +210,19 @@ TEST(CliOptions, info_refuses_unknown_formats_and_missing_files) {
                   goblet, ScratchFolder());
 }
 
-TEST(CliOptions, allow_non_quads_accepts_mixed_polygons_and_nothing_else_does) {
+// Without the flag a mixed mesh is remeshed to quads first; with it, its non-quads become gaps.
+TEST(CliOptions, allow_non_quads_keeps_mixed_polygons_as_gaps_else_they_are_remeshed) {
   ScratchFolder folder;
   const auto mixed = folder.write("mixed.obj",
                                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\nv 2 1 0\nv 3 0 0\nv 3.5 0.5 0\n"
                                   "v 3 1 0\nf 1 2 3\nf 2 4 5 3\nf 4 6 7 8 5\n");
   const auto out = folder.file("out.obj");
   const std::string extract = test::extract_arguments(mixed, out);
-  const auto refused = run_auxmesh(extract);
-  EXPECT_EQ(refused.exit_code, 1);
-  EXPECT_NE(refused.output.find("face 0 has 3 corners: the mesh must be pure quads"), std::string::npos)
-      << refused.output;
-  EXPECT_FALSE(std::filesystem::exists(out));
+  const auto remeshed = run_auxmesh(extract);
+  ASSERT_EQ(remeshed.exit_code, 0) << remeshed.output;
+  EXPECT_NE(remeshed.output.find("2 of 3 faces are not quads (--allow-non-quads keeps them as gap faces): remeshed"),
+            std::string::npos)
+      << remeshed.output;
   const auto allowed = run_auxmesh(extract + " --allow-non-quads");
   ASSERT_EQ(allowed.exit_code, 0) << allowed.output;
   EXPECT_NE(allowed.output.find("gap faces                3"), std::string::npos) << allowed.output;
