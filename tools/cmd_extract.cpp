@@ -33,7 +33,7 @@ struct ExtractCommand {
     const PolygonSoup soup = read_polygon_soup(input);
     std::size_t non_quads = 0;
     for (const auto& f : soup.faces) non_quads += f.size() != 4 ? 1 : 0;
-    std::optional<RemeshResult> remeshed;
+    nlohmann::json remesh_json;
     Mesh quads;
     if (cell || (non_quads > 0 && !check.allow_non_quads)) {
       const Mesh surface = build_checked_mesh(soup, input.string(), {.allow_non_quads = true, .require_quads = false});
@@ -44,8 +44,9 @@ struct ExtractCommand {
       const std::string why = cell ? "--cell"
                                    : std::to_string(non_quads) + " of " + std::to_string(soup.faces.size()) +
                                          " faces are not quads (--allow-non-quads keeps them as gap faces)";
-      remeshed = remesh_before_extraction(surface, c, input.string(), 1.0, why);
-      quads = std::move(remeshed->quads);
+      RemeshResult remeshed = remesh_before_extraction(surface, c, input.string(), 1.0, why);
+      remesh_json = remesh_report(remeshed, 1.0);
+      quads = std::move(remeshed.quads);
     } else {
       quads = build_checked_mesh(soup, input.string(), check);
     }
@@ -59,7 +60,7 @@ struct ExtractCommand {
       json["internally_paired_upper_bound"] = result.pairing.internally_paired_upper_bound;
       json["greedy_paired_quads"] = result.pairing.greedy_paired_quads;
       json["greedy_internally_paired_quads"] = result.pairing.greedy_internally_paired_quads;
-      if (remeshed) json["remesh"] = remesh_report(*remeshed, 1.0);
+      if (!remesh_json.is_null()) json["remesh"] = remesh_json;
       write_report(report, json);
     }
   }

@@ -40,8 +40,9 @@ struct RemeshResult {
   std::size_t sharp_edges = 0;         // input edges kept as features
   double hausdorff = 0;                // two-sided, in the mesh's units
   double mean_distance = 0;            // mean of the two one-sided mean distances
-  // Quads turned against the input's normal where they lie: folds CGAL's isotropic remeshing
-  // leaves on coarse, strongly curved inputs, which the relaxation could not undo.
+  // Quads turned against the input's normal at the closest point: folds CGAL's isotropic
+  // remeshing leaves on coarse, strongly curved inputs, which the relaxation could not undo, and
+  // quads on parts thinner than the distance to the input, whose closest point is on the far side.
   std::size_t folded_faces = 0;
   TopologyStats input_topology, output_topology;
   std::size_t small_components = 0;  // input components with less area than one cell's square

@@ -91,10 +91,21 @@ TEST(AtomicOutput, a_successful_run_replaces_a_longer_old_file_completely) {
 // ---------------------------------------------------------------- determinism and idempotence
 
 // The report without its timings ("seconds", "build_seconds", ...), which vary from run to run.
+// Without the keys that hold times, at any depth ("seconds", "build_seconds", "remesh.seconds").
+void erase_times(nlohmann::json& report) {
+  for (auto it = report.begin(); it != report.end();) {
+    if (it.key().find("seconds") != std::string::npos) {
+      it = report.erase(it);
+      continue;
+    }
+    if (it->is_object()) erase_times(*it);
+    ++it;
+  }
+}
+
 nlohmann::json report_without_time(const std::filesystem::path& file) {
   nlohmann::json report = nlohmann::json::parse(file_bytes(file));
-  for (auto it = report.begin(); it != report.end();)
-    it = it.key().find("seconds") != std::string::npos ? report.erase(it) : std::next(it);
+  erase_times(report);
   return report;
 }
 

@@ -143,7 +143,7 @@ TEST(CliLattice, refuses_every_broken_mesh_of_the_manifest) {
 }
 
 // Triangle meshes are remeshed to quads at the default cell (16 strut widths) and give a
-// printable lattice at 100 mm; the filled fraction is printed (docs/remesh.md has the figures).
+// printable lattice at 100 mm; the filled fraction is printed (docs/performance.md has the figures).
 class CliLatticeOfTriangleMesh : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CliLatticeOfTriangleMesh, is_remeshed_and_printable) {
@@ -164,7 +164,14 @@ TEST_P(CliLatticeOfTriangleMesh, is_remeshed_and_printable) {
   std::cout << GetParam() << ": " << filled << " of " << faces << " faces filled at 100 mm\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedData, CliLatticeOfTriangleMesh, ::testing::ValuesIn(test::shared_meshes({"triangle"})));
+// Under the sanitizers (ten times slower) only the first one.
+std::vector<std::string> triangle_meshes() {
+  std::vector<std::string> names = test::shared_meshes({"triangle"});
+  if (test::built_with_address_sanitizer() && names.size() > 1) names.resize(1);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, CliLatticeOfTriangleMesh, ::testing::ValuesIn(triangle_meshes()));
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CliLatticeOfTriangleMesh);
 
 TEST(CliLattice, goblet_keeps_the_pairing_counts_sizes_and_one_part) {

@@ -86,12 +86,6 @@ PolygonSoup tetrahedron_soup() {
   return make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}});
 }
 
-// A 3 x 1 strip: a triangle, a quad and a pentagon side by side (a valid open mesh).
-PolygonSoup mixed_polygon_soup() {
-  return make_soup({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}, {3, 0, 0}, {3.5, 0.5, 0}, {3, 1, 0}},
-                   {{0, 1, 2}, {1, 3, 4, 2}, {3, 5, 6, 7, 4}});
-}
-
 PolygonSoup cube_with(const std::function<void(PolygonSoup&)>& change) {
   PolygonSoup soup = cube_soup();
   change(soup);
@@ -262,13 +256,7 @@ void add_mesh_cases(std::vector<BadInput>& cases) {
                    obj_of(cube_with([](PolygonSoup& s) { std::reverse(s.faces[3].begin(), s.faces[3].end()); })),
                    {"faces 0 and 3 disagree in orientation across edge (2, 1)"},
                    {}});
-  cases.push_back(
-      {"mixed_polygons.obj",
-       obj_of(mixed_polygon_soup()),
-       {"face 0 has 3 corners: the mesh must be pure quads; --allow-non-quads turns such faces into gap faces"},
-       {}});
-  cases.push_back(
-      {"triangles.stl", stl_of(tetrahedron_soup()), {"face 0 has 3 corners: the mesh must be pure quads"}, {}});
+  // Triangle and mixed meshes are no longer bad input: extract remeshes them to quads first.
   cases.push_back({"isolated_vertices_only.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", {"the mesh has no faces"}, {}});
   cases.push_back({"isolated_vertices_only.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", {"the mesh has no faces"}, {}});
 }
@@ -297,7 +285,6 @@ void add_shared_cases(std::vector<BadInput>& cases) {
       {"nonoriented_edge.obj", "faces 0 and 1 disagree in orientation"},
       {"prout.obj", "faces 248 and 566 have the same vertices (397, 398, 399) (a duplicate face)"},
       {"teapot.stl", "vertex 115 is a non-manifold vertex"},
-      {"spot_control_mesh.obj", "corners: the mesh must be pure quads"},
   };
   for (const auto& file : shared) {
     const std::filesystem::path path = shared_data(file.name);

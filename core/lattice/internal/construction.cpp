@@ -191,7 +191,11 @@ bool triangulate_least_area(const std::vector<Point>& points,
 // STL and 3MF store 32-bit floats: the solid is built, and so checked, in exactly the
 // coordinates those files will hold.
 Point float_point(const Point& p) {
-  return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+  // volatile: written as a plain cast round trip, union results (CGAL corefinement) came out with
+  // their doubles kept (GCC 12, -O3 -frounding-math; measured, cause not found), so a binary STL
+  // of them was not the solid that was checked. Through memory the rounding cannot be dropped.
+  volatile float x = static_cast<float>(p.x()), y = static_cast<float>(p.y()), z = static_cast<float>(p.z());
+  return Point(double(x), double(y), double(z));
 }
 
 namespace {

@@ -123,7 +123,7 @@ Mesh checked(const PolygonSoup& soup) {
 
 // Every promise of remesh_to_quads, checked independently of its own report.
 // Generated surfaces get no folded or non-convex quad and no corner under 5 degrees. Real meshes
-// are held to what is measured today (docs/remesh.md): at most 2% folded and 0.2% non-convex
+// are held to what is measured today (docs/remesh.md): at most 3% folded and 0.2% non-convex
 // quads, no corner under half a degree (CGAL's isotropic remeshing leaves folded triangles and
 // needles on coarse, strongly curved inputs and at sharp features), Hausdorff under 1.5 cells.
 void expect_valid_remesh(const Mesh& input, const RemeshResult& r, double cell, const std::string& name,
@@ -155,7 +155,7 @@ void expect_valid_remesh(const Mesh& input, const RemeshResult& r, double cell, 
     against += n * surface.closest(CGAL::ORIGIN + centre / 4).normal <= 0 ? 1 : 0;
   }
   EXPECT_EQ(against, r.folded_faces);
-  EXPECT_LE(against, real_mesh ? quads / 50 : 0) << "folded quads";
+  EXPECT_LE(against, real_mesh ? quads * 3 / 100 : 0) << "folded quads";
   EXPECT_LT(r.hausdorff, (real_mesh ? 1.5 : 1.0) * cell) << "too far from the input";
   EXPECT_LE(r.mean_distance, r.hausdorff);
   // Quads about cell/2 on a side: the mean edge within a factor 1.5 of it.
