@@ -122,9 +122,16 @@ TEST_P(CliLatticeOfSharedMesh, is_a_printable_solid) {
   expect_printable_lattice(input, "--size " + std::to_string(std::get<1>(GetParam())), !quad);
 }
 
+// The quad-dominant meshes are remeshed first, and the remeshed spot needs the whole-lattice
+// wrap at 100 mm (90 s here, far more under the sanitizers): under the sanitizers the quad
+// meshes only.
+std::vector<std::string> lattice_meshes() {
+  return test::built_with_address_sanitizer() ? test::shared_meshes({"quad"})
+                                              : test::shared_meshes({"quad", "quad_dominant"});
+}
+
 INSTANTIATE_TEST_SUITE_P(SharedData, CliLatticeOfSharedMesh,
-                         ::testing::Combine(::testing::ValuesIn(test::shared_meshes({"quad", "quad_dominant"})),
-                                            ::testing::ValuesIn(sizes_mm())));
+                         ::testing::Combine(::testing::ValuesIn(lattice_meshes()), ::testing::ValuesIn(sizes_mm())));
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CliLatticeOfSharedMesh);  // without the shared data
 
 // Broken meshes are refused: one line naming the file, exit code 1, nothing written.
@@ -164,10 +171,14 @@ TEST_P(CliLatticeOfTriangleMesh, is_remeshed_and_printable) {
   std::cout << GetParam() << ": " << filled << " of " << faces << " faces filled at 100 mm\n";
 }
 
-// Under the sanitizers (ten times slower) only the first one.
+// Under the sanitizers (ten times slower) only the smallest file.
 std::vector<std::string> triangle_meshes() {
   std::vector<std::string> names = test::shared_meshes({"triangle"});
-  if (test::built_with_address_sanitizer() && names.size() > 1) names.resize(1);
+  if (test::built_with_address_sanitizer() && names.size() > 1) {
+    const auto size = [](const std::string& name) { return std::filesystem::file_size(test::shared_data(name)); };
+    names = {*std::min_element(names.begin(), names.end(),
+                               [&](const std::string& a, const std::string& b) { return size(a) < size(b); })};
+  }
   return names;
 }
 

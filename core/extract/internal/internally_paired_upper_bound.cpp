@@ -41,7 +41,7 @@ std::size_t matching_size(const Graph& graph, Mate& mate) {
   return boost::matching_size(graph, mate.data());
 }
 
-bool is_quad(const Mesh& mesh, Face f) { return f != Face() && mesh.degree(f) == 4; }
+bool is_quad_face(const Mesh& mesh, Face f) { return f != Face() && mesh.degree(f) == 4; }
 
 }  // namespace
 
@@ -50,7 +50,7 @@ std::size_t internally_paired_upper_bound(const Mesh& mesh, const BowTieUp& pair
   Graph dual(mesh.number_of_faces());
   for (Edge e : mesh.edges()) {
     const Face f = mesh.face(mesh.halfedge(e, 0)), g = mesh.face(mesh.halfedge(e, 1));
-    if (is_quad(mesh, f) && is_quad(mesh, g) && f != g) boost::add_edge(f.idx(), g.idx(), dual);
+    if (is_quad_face(mesh, f) && is_quad_face(mesh, g) && f != g) boost::add_edge(f.idx(), g.idx(), dual);
   }
   // The pairing is a matching already, most often a maximum one or close to it.
   Mate dual_mate(mesh.number_of_faces(), boost::graph_traits<Graph>::null_vertex());
@@ -68,7 +68,7 @@ std::size_t internally_paired_upper_bound(const Mesh& mesh, const BowTieUp& pair
   for (Vertex v : mesh.vertices()) {
     if (mesh.is_border(v) || mesh.degree(v) != 4) continue;
     bool all_quads = true;
-    for (Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) all_quads = all_quads && is_quad(mesh, f);
+    for (Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) all_quads = all_quads && is_quad_face(mesh, f);
     if (all_quads) eligible[v.idx()] = eligible_count++;
   }
   // Around an interior vertex of odd valence k, consecutive neighbours are diagonal in the quad
@@ -83,7 +83,7 @@ std::size_t internally_paired_upper_bound(const Mesh& mesh, const BowTieUp& pair
     bool usable = true;
     for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
       const Vertex w = mesh.source(h);
-      usable = usable && is_quad(mesh, mesh.face(h)) && eligible[w.idx()] >= 0 && !in_cycle[w.idx()] &&
+      usable = usable && is_quad_face(mesh, mesh.face(h)) && eligible[w.idx()] >= 0 && !in_cycle[w.idx()] &&
                std::find(ring.begin(), ring.end(), w) == ring.end();
       ring.push_back(w);
     }
@@ -96,7 +96,7 @@ std::size_t internally_paired_upper_bound(const Mesh& mesh, const BowTieUp& pair
   std::size_t quads_with_eligible_corner = 0, outside_cycles = 0;
   for (Vertex v : mesh.vertices()) outside_cycles += eligible[v.idx()] >= 0 && !in_cycle[v.idx()] ? 1 : 0;
   for (Face f : mesh.faces()) {
-    if (!is_quad(mesh, f)) continue;
+    if (!is_quad_face(mesh, f)) continue;
     Vertex corner[4];
     int k = 0;
     for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corner[k++] = v;

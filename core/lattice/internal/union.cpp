@@ -7,11 +7,16 @@
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 
-#include <cmath>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <iterator>
 #include <utility>
+#include <vector>
 
 namespace auxmesh::internal {
 namespace {
@@ -89,20 +94,118 @@ std::optional<Mesh> finish_union(Mesh& united) {
 
 }  // namespace
 
-std::optional<Mesh> autorefine_union(const Mesh& triangles) {
-  // CGAL's coplanar intersection code dereferences a line-line intersection that a degenerate
-  // (collinear) triangle does not have: a segmentation fault, not an exception (found by the
-  // random-mesh property test). Such a solid is left to the wraps.
-  for (Face f : triangles.faces())
-    if (CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, triangles)) return std::nullopt;
-  Mesh refined = triangles;
-  try {
-    if (!CGAL::Polygon_mesh_processing::experimental::autorefine_and_remove_self_intersections(refined))
-      return std::nullopt;
-  } catch (const std::exception&) {  // triple intersections of coplanar triangles, CGAL failures
+namespace {
+
+// The refined mesh as bytes: vertex count, face count, 3 doubles per vertex, 3 indices per face.
+std::vector<char> serialized(const Mesh& mesh) {
+  std::vector<char> bytes;
+  const auto put = [&](const void* data, std::size_t size) {
+    const std::size_t at = bytes.size();
+    bytes.resize(at + size);
+    std::memcpy(bytes.data() + at, data, size);
+  };
+  const std::uint64_t counts[2] = {mesh.number_of_vertices(), mesh.number_of_faces()};
+  put(counts, sizeof counts);
+  std::vector<std::uint64_t> index(mesh.num_vertices());
+  std::uint64_t next = 0;
+  for (Vertex v : mesh.vertices()) {
+    index[v.idx()] = next++;
+    const double xyz[3] = {mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()};
+    put(xyz, sizeof xyz);
+  }
+  for (Face f : mesh.faces()) {
+    std::uint64_t corners[3] = {0, 0, 0};
+    int k = 0;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if (k < 3) corners[k++] = index[v.idx()];
+    put(corners, sizeof corners);
+  }
+  return bytes;
+}
+
+std::optional<Mesh> deserialized(const std::vector<char>& bytes) {
+  std::size_t at = 0;
+  const auto get = [&](void* data, std::size_t size) {
+    if (at + size > bytes.size()) return false;
+    std::memcpy(data, bytes.data() + at, size);
+    at += size;
+    return true;
+  };
+  std::uint64_t counts[2];
+  if (!get(counts, sizeof counts)) return std::nullopt;
+  Mesh mesh;
+  std::vector<Vertex> vertex(counts[0]);
+  for (auto& v : vertex) {
+    double xyz[3];
+    if (!get(xyz, sizeof xyz)) return std::nullopt;
+    v = mesh.add_vertex(Point(xyz[0], xyz[1], xyz[2]));
+  }
+  for (std::uint64_t i = 0; i < counts[1]; ++i) {
+    std::uint64_t c[3];
+    if (!get(c, sizeof c) || c[0] >= counts[0] || c[1] >= counts[0] || c[2] >= counts[0]) return std::nullopt;
+    if (mesh.add_face(vertex[c[0]], vertex[c[1]], vertex[c[2]]) == Face()) return std::nullopt;
+  }
+  return mesh;
+}
+
+// CGAL 5.5's autorefinement can crash (a segmentation fault, not an exception) on inputs with
+// nearly coplanar or nearly degenerate triangles: fandisk's lattice at 100 mm after its float
+// rounding, degenerate triangles before (found by the random-mesh property test). It runs in a
+// child process, so that a crash there only means "no union".
+std::optional<Mesh> autorefined_in_child(const Mesh& triangles) {
+  int channel[2];
+  if (pipe(channel) != 0) return std::nullopt;
+  const pid_t child = fork();
+  if (child < 0) {
+    close(channel[0]);
+    close(channel[1]);
     return std::nullopt;
   }
-  return finish_union(refined);
+  if (child == 0) {
+    close(channel[0]);
+    int status = 1;
+    try {
+      Mesh refined = triangles;
+      if (CGAL::Polygon_mesh_processing::experimental::autorefine_and_remove_self_intersections(refined)) {
+        refined.collect_garbage();
+        const std::vector<char> bytes = serialized(refined);
+        std::size_t written = 0;
+        while (written < bytes.size()) {
+          const ssize_t n = write(channel[1], bytes.data() + written, bytes.size() - written);
+          if (n <= 0) break;
+          written += std::size_t(n);
+        }
+        status = written == bytes.size() ? 0 : 1;
+      }
+    } catch (...) {  // triple intersections of coplanar triangles, CGAL failures
+    }
+    close(channel[1]);
+    _exit(status);
+  }
+  close(channel[1]);
+  std::vector<char> bytes;
+  char buffer[1 << 16];
+  for (ssize_t n; (n = read(channel[0], buffer, sizeof buffer)) > 0;) {
+    const std::size_t at = bytes.size();
+    bytes.resize(at + std::size_t(n));
+    std::memcpy(bytes.data() + at, buffer, std::size_t(n));
+  }
+  close(channel[0]);
+  int status = 0;
+  if (waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return deserialized(bytes);
+}
+
+}  // namespace
+
+std::optional<Mesh> autorefine_union(const Mesh& triangles) {
+  // CGAL's coplanar intersection code dereferences a line-line intersection that a degenerate
+  // (collinear) triangle does not have: such a solid is left to the wraps without trying.
+  for (Face f : triangles.faces())
+    if (CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, triangles)) return std::nullopt;
+  std::optional<Mesh> refined = autorefined_in_child(triangles);
+  if (!refined) return std::nullopt;
+  return finish_union(*refined);
 }
 
 std::optional<Mesh> unite_with_local_wrap(const Mesh& triangles, const std::vector<Face>& region, double alpha,
