@@ -6,21 +6,6 @@
 #include <unordered_map>
 
 namespace auxmesh::internal {
-namespace {
-
-Vector newell_normal(const std::vector<Point>& corners) {
-  double x = 0, y = 0, z = 0;
-  for (std::size_t i = 0; i < corners.size(); ++i) {
-    const Point& p = corners[i];
-    const Point& q = corners[(i + 1) % corners.size()];
-    x += (p.y() - q.y()) * (p.z() + q.z());
-    y += (p.z() - q.z()) * (p.x() + q.x());
-    z += (p.x() - q.x()) * (p.y() + q.y());
-  }
-  return Vector(x, y, z);
-}
-
-}  // namespace
 
 SplitQuads split_to_quads(const std::vector<Point>& points, const std::vector<std::vector<std::size_t>>& faces,
                           const std::vector<bool>& feature_point,
@@ -49,7 +34,7 @@ SplitQuads split_to_quads(const std::vector<Point>& points, const std::vector<st
   for (const auto& face : faces) {
     std::vector<Point> corners;
     for (std::size_t v : face) corners.push_back(points[v]);
-    const Vector normal = newell_normal(corners);
+    const Vector normal = shape_of_polygon(corners).normal;
     const std::size_t k = face.size();
     std::vector<std::size_t> mid(k);
     for (std::size_t i = 0; i < k; ++i) {
