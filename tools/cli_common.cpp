@@ -150,6 +150,15 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
       [](std::string& value) { return value.rfind('-', 0) == 0 ? "a face index cannot be negative" : std::string(); },
       "FACE");
   PairingOptions& p = options.pairing;
+  command.add_option("--pairing", p.method, "greedy (the paper's search) or global (greedy, then improved)")
+      ->transform(CLI::Validator(
+          [](std::string& value) {  // the names only (not the enum's numbers)
+            if (value != "greedy" && value != "global") return value + " is not greedy or global";
+            value = std::to_string(int(value == "greedy" ? PairingMethod::greedy : PairingMethod::global));
+            return std::string();
+          },
+          "greedy|global"))
+      ->default_str("global");
   command.add_option("--restarts", p.restarts, "searches from random start quads; the best is kept")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));

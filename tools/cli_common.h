@@ -20,7 +20,7 @@ namespace auxmesh::cli {
 // Reads and checks a mesh file; errors name the file.
 Mesh load_mesh(const std::filesystem::path& file, const MeshCheckOptions& options);
 
-// Adds --restarts, --seed, --start-face, --pair-face, --shared-attraction, --opposite-attraction.
+// Adds --pairing, --restarts, --seed, --start-face, --pair-face, --shared-attraction, --opposite-attraction.
 void add_extract_options(CLI::App& command, ExtractOptions& options);
 
 // Refuses an output path that is the input, whose extension is not one of `allowed` (lower

@@ -21,11 +21,9 @@ struct ExtractCommand {
   std::filesystem::path input, output, report;
   ExtractOptions extract;
   MeshCheckOptions check;
-  std::string pairing = "global";
   std::optional<double> cell;
 
   void run() {
-    extract.pairing.method = pairing == "greedy" ? PairingMethod::greedy : PairingMethod::global;
     check_output_path(input, output, {".obj", ".ply", ".off"});
     // Before any work: a report that cannot be written would fail the command after the mesh was.
     if (!report.empty()) check_output_path(input, report, {".json"});
@@ -86,9 +84,6 @@ void add_extract(CLI::App& app) {
                   "remesh to quads first, at this bow tie width (model units); triangle and quad-dominant "
                   "meshes are remeshed anyway, at 12.8 or an eighth of the model's longest side");
   add_extract_options(*sub, command->extract);
-  sub->add_option("--pairing", command->pairing, "greedy (the paper's search) or global (greedy, then improved)")
-      ->check(CLI::IsMember({"greedy", "global"}))
-      ->capture_default_str();
   sub->callback([command] { command->run(); });
 }
 

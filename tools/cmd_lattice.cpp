@@ -45,7 +45,6 @@ struct LatticeCommand {
   bool ascii = false;
   bool as_is = false;
   std::string narrow = "fill";
-  std::string pairing = "global";
   std::optional<double> cell;
 
   void run() {
@@ -53,7 +52,6 @@ struct LatticeCommand {
     if (!report.empty()) check_output_path(input, report, {".json"});
     check_size_and_scale(size, scale);
     lattice.narrow_faces = narrow == "clamp" ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
-    extract.pairing.method = pairing == "greedy" ? PairingMethod::greedy : PairingMethod::global;
     if (isatty(STDERR_FILENO))
       lattice.progress = [](const std::string& stage) { std::cerr << "  ... " << stage << "\n"; };
 
@@ -223,9 +221,6 @@ void add_lattice(CLI::App& app) {
                   "meshes are remeshed anyway, at 16 strut widths")
       ->excludes("--as-is");
   add_extract_options(*sub, command->extract);
-  sub->add_option("--pairing", command->pairing, "greedy (the paper's search) or global (greedy, then improved)")
-      ->check(CLI::IsMember({"greedy", "global"}))
-      ->capture_default_str();
   sub->callback([command] { command->run(); });
 }
 

@@ -5,6 +5,7 @@
 #include "tests/support/files.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <regex>
 
@@ -15,6 +16,7 @@ using test::file_bytes;
 using test::folder_listing;
 using test::run_auxmesh;
 using test::ScratchFolder;
+using test::shell_quoted;
 
 struct Refusal {
   std::string arguments;  // after `auxmesh`; {in} and {folder} are replaced by paths
@@ -226,6 +228,25 @@ TEST(CliOptions, allow_non_quads_keeps_mixed_polygons_as_gaps_else_they_are_reme
   const auto allowed = run_auxmesh(extract + " --allow-non-quads");
   ASSERT_EQ(allowed.exit_code, 0) << allowed.output;
   EXPECT_NE(allowed.output.find("gap faces                3"), std::string::npos) << allowed.output;
+}
+
+// --pairing picks the search on extract and lattice alike; anything else is refused by name.
+TEST(CliOptions, pairing_is_greedy_or_global) {
+  ScratchFolder folder;
+  const auto out = folder.file("out.ply"), report = folder.file("r.json");
+  for (const std::string method : {"greedy", "global"}) {
+    const auto run =
+        run_auxmesh(test::extract_arguments(goblet, out, " --pairing " + method + " --report " + shell_quoted(report)));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_EQ(nlohmann::json::parse(file_bytes(report))["pairing"], method);
+  }
+  const auto refused = run_auxmesh(test::extract_arguments(goblet, out, " --pairing 1"));
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find("--pairing"), std::string::npos) << refused.output;
+  const auto lattice =
+      run_auxmesh("lattice " + shell_quoted(goblet) + " -o " + shell_quoted(folder.file("l.stl")) + " --pairing best");
+  EXPECT_NE(lattice.exit_code, 0);
+  EXPECT_NE(lattice.output.find("--pairing"), std::string::npos) << lattice.output;
 }
 
 }  // namespace
