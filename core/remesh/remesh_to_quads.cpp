@@ -17,9 +17,9 @@
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 namespace auxmesh {
 namespace {

@@ -8,6 +8,7 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
