@@ -114,11 +114,15 @@ void print_remesh_table(std::FILE* out, const std::string& name, const RemeshRes
   std::fprintf(out, "\n");
 }
 
-RemeshResult remesh_before_extraction(const Mesh& mesh, double cell, const std::string& name, double scale,
-                                      const std::string& why) {
-  std::fprintf(stderr, "%s: %s: remeshed to quads at a %g mm cell first\n", name.c_str(), why.c_str(), cell);
+RemeshResult remesh_before_extraction(const Mesh& mesh, std::optional<double> cell, double default_cell,
+                                      std::size_t non_quads, std::size_t faces, const std::string& name, double scale) {
+  if (cell && !(*cell > 0 && std::isfinite(*cell))) throw InvalidInputError("--cell must be a positive length");
+  const std::string why = cell ? "--cell"
+                               : std::to_string(non_quads) + " of " + std::to_string(faces) +
+                                     " faces are not quads (--allow-non-quads keeps them as gap faces)";
   RemeshOptions options;
-  options.cell = cell;
+  options.cell = cell.value_or(default_cell);
+  std::fprintf(stderr, "%s: %s: remeshed to quads at a %g mm cell first\n", name.c_str(), why.c_str(), *options.cell);
   RemeshResult result = remesh_to_quads(mesh, options);
   print_remesh_table(stderr, name, result, scale);
   return result;

@@ -48,9 +48,11 @@ std::string with_flags(const std::string& library_message);
 // hole one strut wide.
 inline constexpr double default_cell_per_strut_width = 16;
 
-// Remeshes `mesh` to quads at bow tie width `cell` and prints what was done and why.
-RemeshResult remesh_before_extraction(const Mesh& mesh, double cell, const std::string& name, double scale,
-                                      const std::string& why);
+// Remeshes `mesh` (`faces` faces, `non_quads` of them not quads) to quads at bow tie width
+// --cell, or `default_cell` without it, and prints what was done and why.
+// \throws InvalidInputError for a --cell that is not a positive length.
+RemeshResult remesh_before_extraction(const Mesh& mesh, std::optional<double> cell, double default_cell,
+                                      std::size_t non_quads, std::size_t faces, const std::string& name, double scale);
 
 // Refuses a --size or --scale that is not a positive finite number.
 void check_size_and_scale(std::optional<double> size, std::optional<double> scale);

@@ -27,7 +27,6 @@ struct ExtractCommand {
     check_output_path(input, output, {".obj", ".ply", ".off"});
     // Before any work: a report that cannot be written would fail the command after the mesh was.
     if (!report.empty()) check_output_path(input, report, {".json"});
-    if (cell && !(*cell > 0 && std::isfinite(*cell))) throw InvalidInputError("--cell must be a positive length");
     const PolygonSoup soup = read_polygon_soup(input);
     std::size_t non_quads = 0;
     for (const auto& f : soup.faces) non_quads += f.size() != 4 ? 1 : 0;
@@ -37,12 +36,10 @@ struct ExtractCommand {
       const Mesh surface = build_checked_mesh(soup, input.string(), {.allow_non_quads = true, .require_quads = false});
       // Without a print size the input's units are taken as mm (as STL files have them); a model
       // smaller than eight default cells gets eight cells along its longest side instead.
-      double c = cell.value_or(default_cell_per_strut_width * LatticeOptions{}.strut_width);
-      if (!cell) c = std::min(c, longest_side(surface) / 8);
-      const std::string why = cell ? "--cell"
-                                   : std::to_string(non_quads) + " of " + std::to_string(soup.faces.size()) +
-                                         " faces are not quads (--allow-non-quads keeps them as gap faces)";
-      RemeshResult remeshed = remesh_before_extraction(surface, c, input.string(), 1.0, why);
+      const double default_cell =
+          std::min(default_cell_per_strut_width * LatticeOptions{}.strut_width, longest_side(surface) / 8);
+      RemeshResult remeshed =
+          remesh_before_extraction(surface, cell, default_cell, non_quads, soup.faces.size(), input.string(), 1.0);
       remesh_json = remesh_report(remeshed, 1.0);
       quads = std::move(remeshed.quads);
     } else {

@@ -69,13 +69,9 @@ struct LatticeCommand {
     double factor = 1.0;
     std::optional<RemeshResult> remeshed;
     if (remesh) {
-      if (cell && !(*cell > 0 && std::isfinite(*cell))) throw InvalidInputError("--cell must be a positive length");
       factor = scale_mesh(mesh, size, scale);
-      const double c = cell.value_or(default_cell_per_strut_width * lattice.strut_width);
-      const std::string why = cell ? "--cell"
-                                   : std::to_string(non_quads) + " of " + std::to_string(soup.faces.size()) +
-                                         " faces are not quads (--allow-non-quads keeps them as gap faces)";
-      remeshed = remesh_before_extraction(mesh, c, input.string(), factor, why);
+      remeshed = remesh_before_extraction(mesh, cell, default_cell_per_strut_width * lattice.strut_width, non_quads,
+                                          soup.faces.size(), input.string(), factor);
       mesh = remeshed->quads;
       route = Route::extract;
       non_quads = 0;

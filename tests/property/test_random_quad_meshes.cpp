@@ -10,8 +10,8 @@
 #include "core/mesh/errors.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/mesh_measures.h"
-#include "core/mesh/mesh_topology.h"
 #include "tests/support/commands.h"
+#include "tests/support/expectations.h"
 #include "tests/support/random_quad_mesh.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -49,10 +49,7 @@ TEST_P(RandomQuadMeshes, extract_keeps_the_topology_and_lattice_never_fails_inte
     ASSERT_NO_THROW(extracted = extract_bow_ties(quads, extract));
     const Mesh& bow_ties = extracted.bow_tie_mesh;
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(bow_ties));
-    const TopologyStats before = topology_stats(quads), after = topology_stats(bow_ties);
-    EXPECT_EQ(after.components, before.components);
-    EXPECT_EQ(after.boundary_loops, before.boundary_loops);
-    EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+    test::expect_same_topology(quads, bow_ties);
 
     // Struts 0.4 to 1.2 mm wide and thick; the mesh 20 to 140 mm long, and at least 12 struts
     // across its thinnest side (thinner parts collide through the inside: a job for the wraps).

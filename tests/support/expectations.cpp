@@ -50,6 +50,13 @@ std::optional<std::string> expect_prusa_slicer_finds_a_manifold(const std::files
   return info.output;
 }
 
+void expect_same_topology(const Mesh& before, const Mesh& after) {
+  const TopologyStats in = topology_stats(before), out = topology_stats(after);
+  EXPECT_EQ(out.components, in.components);
+  EXPECT_EQ(out.boundary_loops, in.boundary_loops);
+  EXPECT_EQ(out.euler_characteristic, in.euler_characteristic);
+}
+
 void expect_valid_bow_tie_mesh(const Mesh& input, const Mesh& out) {
   ASSERT_TRUE(out.is_valid(false));
   for (Vertex v : out.vertices()) {
@@ -61,10 +68,7 @@ void expect_valid_bow_tie_mesh(const Mesh& input, const Mesh& out) {
     }
     EXPECT_EQ(around, out.degree(v));
   }
-  const TopologyStats before = topology_stats(input), after = topology_stats(out);
-  EXPECT_EQ(after.components, before.components);
-  EXPECT_EQ(after.boundary_loops, before.boundary_loops);
-  EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+  expect_same_topology(input, out);
   ASSERT_TRUE((out.property_map<Face, FaceKind>(prop::face_kind).second));
   const auto origin = out.property_map<Vertex, Vertex>(prop::origin_vertex).first;
   std::size_t thin = 0, flipped = 0;

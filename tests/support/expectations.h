@@ -53,6 +53,10 @@ std::optional<std::string> expect_admesh_finds_nothing_to_repair(const std::file
 // Returns its output, or nothing when PrusaSlicer is not installed.
 std::optional<std::string> expect_prusa_slicer_finds_a_manifold(const std::filesystem::path& file);
 
+// Checks that `after` has the components, boundary loops and Euler characteristic of `before`
+// (what extraction and remeshing keep).
+void expect_same_topology(const Mesh& before, const Mesh& after);
+
 // Checks: valid polygon mesh, same components, boundary loops and Euler characteristic as
 // `input`, no face of (near) zero area, every face oriented like the input surface nearby.
 void expect_valid_bow_tie_mesh(const Mesh& input, const Mesh& bow_ties);

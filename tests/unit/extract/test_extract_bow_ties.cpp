@@ -5,7 +5,6 @@
 
 #include "core/mesh/errors.h"
 #include "core/mesh/mesh_check.h"
-#include "core/mesh/mesh_topology.h"
 #include "core/mesh/models.h"
 #include "io/read_mesh.h"
 #include "tests/support/expectations.h"
@@ -320,10 +319,7 @@ TEST_P(ExtractQuadDominantMesh, keeps_the_invariants_with_non_quads_as_gaps) {
   // The topology only: on fish_control_mesh.obj four faces of the bow tie mesh fold over
   // (flipped against the input), which expect_valid_bow_tie_mesh refuses.
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(r.bow_tie_mesh));
-  const TopologyStats before = topology_stats(mesh), after = topology_stats(r.bow_tie_mesh);
-  EXPECT_EQ(after.components, before.components);
-  EXPECT_EQ(after.boundary_loops, before.boundary_loops);
-  EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+  test::expect_same_topology(mesh, r.bow_tie_mesh);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, ExtractQuadDominantMesh,

@@ -7,7 +7,6 @@
 #include "core/extract/internal/global_pairing.h"
 
 #include "core/mesh/mesh_check.h"
-#include "core/mesh/mesh_topology.h"
 #include "core/mesh/models.h"
 #include "io/read_mesh.h"
 #include "tests/support/expectations.h"
@@ -128,10 +127,7 @@ TEST(GlobalPairing, random_quad_meshes_never_below_greedy_nor_above_the_bound) {
     expect_global_not_below_greedy(quads, seed);
     const ExtractResult r = extract_bow_ties(quads);
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(r.bow_tie_mesh));
-    const TopologyStats before = topology_stats(quads), after = topology_stats(r.bow_tie_mesh);
-    EXPECT_EQ(after.components, before.components);
-    EXPECT_EQ(after.boundary_loops, before.boundary_loops);
-    EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+    test::expect_same_topology(quads, r.bow_tie_mesh);
   }
 }
 
@@ -152,10 +148,7 @@ TEST_P(GlobalPairingSharedMesh, never_below_greedy_and_keeps_a_valid_bow_tie_mes
     expect_valid_bow_tie_mesh(quads, r.bow_tie_mesh);
   } else {  // as ExtractQuadDominantMesh: the topology only (faces may fold next to non-quads)
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(r.bow_tie_mesh));
-    const TopologyStats before = topology_stats(quads), after = topology_stats(r.bow_tie_mesh);
-    EXPECT_EQ(after.components, before.components);
-    EXPECT_EQ(after.boundary_loops, before.boundary_loops);
-    EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+    test::expect_same_topology(quads, r.bow_tie_mesh);
   }
 }
 

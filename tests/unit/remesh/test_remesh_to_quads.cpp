@@ -12,6 +12,7 @@
 #include "core/remesh/remesh_to_quads.h"
 #include "io/read_mesh.h"
 #include "io/write_mesh.h"
+#include "tests/support/expectations.h"
 #include "tests/support/files.h"
 #include "tests/support/meshes.h"
 
@@ -131,12 +132,10 @@ void expect_valid_remesh(const Mesh& input, const RemeshResult& r, double cell, 
   SCOPED_TRACE(name);
   const PolygonSoup soup = polygon_soup_of(r.quads);
   ASSERT_NO_THROW(build_checked_mesh(soup, name)) << "not a valid pure-quad mesh";
-  const TopologyStats in = topology_stats(input), out = topology_stats(r.quads);
+  const TopologyStats out = topology_stats(r.quads);
   EXPECT_EQ(out.faces_by_size.size(), 1u);
   EXPECT_EQ(out.faces_by_size.count(4), 1u);
-  EXPECT_EQ(out.euler_characteristic, in.euler_characteristic);
-  EXPECT_EQ(out.components, in.components);
-  EXPECT_EQ(out.boundary_loops, in.boundary_loops);
+  test::expect_same_topology(input, r.quads);
   const QuadMeshQuality quality = measure_quad_mesh(r.quads);
   const std::size_t quads = r.quads.number_of_faces();
   EXPECT_LE(quality.non_convex_faces, real_mesh ? quads / 500 : 0);
