@@ -10,6 +10,7 @@
 #   QUADRIFLOW_PY Blender script                    (default ../shared/tools/blender_quadriflow.py)
 #   QUADS         target quad count for both        (default 3000)
 #   LATTICE_SIZE  lattice print size in mm           (default 100)
+#   REMESH_ARGS   extra `auxmesh remesh` options, split on spaces (e.g. --lattice-flow; default none)
 #
 # For every manifest line of kind `triangle`: remesh with auxmesh (--quads 3000) and with QuadriFlow
 # (target 3000 faces); measure each output with `auxmesh info --distance-to`, `auxmesh extract`,
@@ -29,6 +30,7 @@ BLENDER=${BLENDER:-blender}
 QUADRIFLOW_PY=${QUADRIFLOW_PY:-../shared/tools/blender_quadriflow.py}
 QUADS=${QUADS:-3000}
 LATTICE_SIZE=${LATTICE_SIZE:-100}
+REMESH_ARGS=${REMESH_ARGS:-}
 LOG="$OUT/logs"
 mkdir -p "$OUT" "$LOG"
 
@@ -209,7 +211,7 @@ while IFS=$'\t' read -r file kind _rest; do
 
   # 1. auxmesh remesh
   q="$OUT/${name}_auxmesh.obj"; rm -f "$q" "$OUT/${name}_auxmesh.json"
-  run "$LOG/${name}_auxmesh_remesh.txt" "$AUXMESH" remesh "$in" -o "$q" --quads "$QUADS" --report "$OUT/${name}_auxmesh.json"
+  run "$LOG/${name}_auxmesh_remesh.txt" "$AUXMESH" remesh "$in" -o "$q" --quads "$QUADS" ${REMESH_ARGS:-} --report "$OUT/${name}_auxmesh.json"
   notes=""; [[ $RC -eq 0 ]] || notes="remesh failed (exit $RC): $(tail -n 1 "$LOG/${name}_auxmesh_remesh.txt")"
   measure "$name" auxmesh "$in" "$q" "$SECS" "$(jnum "$OUT/${name}_auxmesh.json" '.seconds | . * 100 | round / 100')" "$notes" "$ichi" "$icomp" "$iloops"
 

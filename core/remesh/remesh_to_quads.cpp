@@ -4,6 +4,7 @@
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/mesh_measures.h"
 #include "core/remesh/internal/collapse_to_lattice.h"
+#include "core/remesh/internal/consistent_lattice_steps.h"
 #include "core/remesh/internal/cross_field.h"
 #include "core/remesh/internal/pair_triangles.h"
 #include "core/remesh/internal/position_field.h"
@@ -139,7 +140,20 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
     const internal::PositionField positions = internal::smooth_position_field(
         fine.mesh, fine_field, fine.feature_point,
         {.spacing = spacing, .smoothing_sweeps = options.position_sweeps, .seed = options.seed});
-    if (auto lattice = internal::collapse_to_lattice(fine.mesh, fine.feature_edge, positions, projection)) {
+    // With --lattice-flow: the steps made consistent around every triangle (QuadriFlow's flow)
+    // and the lattice points solved again to follow them, so that the collapse follows one
+    // lattice without tears.
+    std::vector<internal::LatticeStep> steps = internal::edge_lattice_steps(fine.mesh, positions);
+    internal::PositionField followed;
+    internal::LatticeCollapseOptions collapse;
+    if (options.lattice_flow) {
+      steps = internal::consistent_lattice_steps(fine.mesh, positions, std::move(steps)).step;
+      followed = internal::lattice_points_following(fine.mesh, positions, steps);
+      collapse.second_pass_corner_deg = 4;
+    }
+    const internal::PositionField& lattice_field = options.lattice_flow ? followed : positions;
+    if (auto lattice =
+            internal::collapse_to_lattice(fine.mesh, fine.feature_edge, lattice_field, steps, projection, collapse)) {
       triangles = {std::move(lattice->triangles), std::move(lattice->feature_edge), std::move(lattice->feature_point),
                    fine.sharp_edges};
       diagonal = std::move(lattice->diagonal);

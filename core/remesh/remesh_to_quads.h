@@ -33,6 +33,10 @@ struct RemeshOptions {
   int relaxation_sweeps = 8;    // tangential smoothing of the quads on the input surface
   RemeshMethod method = RemeshMethod::position_field;  // falls back to triangle_pairing where it cannot hold
   int position_sweeps = 20;                            // Gauss-Seidel sweeps of the position field on the finest level
+  // The position field's lattice steps made consistent by a minimum-cost flow before the collapse
+  // (QuadriFlow's; docs/remesh.md step 5). Off by default: fewer singular vertices, but a larger
+  // Hausdorff and mean distance on some meshes (docs/performance.md).
+  bool lattice_flow = false;
 };
 
 struct EdgeLengthStats {

@@ -50,7 +50,9 @@ void flip_slivers(Mesh& m, const Mesh::Property_map<Vertex, bool>& feature, doub
 }  // namespace
 
 std::optional<LatticeMesh> collapse_to_lattice(const Mesh& triangles, const std::vector<bool>& feature_edge,
-                                               const PositionField& field, const SurfaceProjection& surface) {
+                                               const PositionField& field, const std::vector<LatticeStep>& edge_step,
+                                               const SurfaceProjection& surface,
+                                               const LatticeCollapseOptions& options) {
   Mesh m = triangles;
   const std::size_t n = m.number_of_vertices();
   auto feature = m.add_property_map<Vertex, bool>("v:lattice_feature", false).first;
@@ -88,7 +90,7 @@ std::optional<LatticeMesh> collapse_to_lattice(const Mesh& triangles, const std:
     const std::size_t u = m.vertex(e, 0).idx(), w = m.vertex(e, 1).idx();
     const std::size_t a = find_root(parent, u), b = find_root(parent, w);
     if (a == b || (group_has_feature[a] && group_has_feature[b] && !is_feature_edge(u, w))) continue;
-    if (lattice_step(triangles, field, u, w) != std::array<int, 2>{0, 0}) continue;
+    if (edge_step[e.idx()] != LatticeStep{0, 0}) continue;
     parent[a] = b;
     group_has_feature[b] = group_has_feature[b] || group_has_feature[a];
   }
@@ -142,7 +144,8 @@ std::optional<LatticeMesh> collapse_to_lattice(const Mesh& triangles, const std:
                            const Vector& fallback_normal) {
     return quality(corner, vertex, fallback_normal) >= smallest_corner_deg;
   };
-  // Collapsing `gone` into `kept` (placed at `place`) keeps every face around `gone` good.
+  double collapse_corner_deg = smallest_corner_deg;
+  // Collapsing `gone` into `kept` (placed at `place`) keeps every face around `gone` above collapse_corner_deg.
   const auto keeps_faces_good = [&](Vertex gone, Vertex kept, const Point& place) {
     for (Halfedge h : CGAL::halfedges_around_target(m.halfedge(gone), m)) {
       if (m.is_border(h)) continue;
@@ -154,44 +157,49 @@ std::optional<LatticeMesh> collapse_to_lattice(const Mesh& triangles, const std:
       if (merge_later(a, kept) || merge_later(b, kept) || merge_later(a, b)) continue;
       const Point& g = m.point(gone);
       const Vector before = CGAL::cross_product(m.point(a) - g, m.point(b) - g);
-      if (!is_good({place, final_place(a), final_place(b)}, {kept, a, b}, before)) return false;
+      if (quality({place, final_place(a), final_place(b)}, {kept, a, b}, before) < collapse_corner_deg) return false;
     }
     return true;
   };
 
   LatticeMesh result;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t k = 0; k < m.num_edges(); ++k) {
-      const Edge e(k);
-      if (m.is_removed(e)) continue;
-      const Vertex v0 = m.vertex(e, 0), v1 = m.vertex(e, 1);
-      if (label[v0] != label[v1]) continue;
-      const std::size_t o0 = original[v0], o1 = original[v1];
-      if (feature[v0] && feature[v1] && (!is_feature_edge(o0, o1) || (is_corner(o0) && is_corner(o1)))) continue;
-      if (!CGAL::Euler::does_satisfy_link_condition(e, m)) continue;
-      // The data kept: a feature vertex's over a free one's, a corner's over the rest of a feature.
-      const bool keep_v0 = feature[v0] && (!feature[v1] || is_corner(o0));
-      const Vertex kept = keep_v0 ? v0 : v1, gone = keep_v0 ? v1 : v0;
-      if (!keeps_faces_good(gone, kept, final_place(kept))) continue;
-      const Point p = m.point(kept);
-      const bool f = feature[kept];
-      const std::size_t o = original[kept], l = label[kept], o_gone = original[gone];
-      if (feature[gone] && f) {  // the feature's next vertex after `gone` becomes the kept one's neighbour
-        auto& kept_along = along_feature[o];
-        kept_along.erase(std::find(kept_along.begin(), kept_along.end(), o_gone));
-        for (std::size_t next : along_feature[o_gone]) {
-          if (next == o) continue;
-          std::replace(along_feature[next].begin(), along_feature[next].end(), o_gone, o);
-          kept_along.push_back(next);
+  // Collapses first keep every face's corners over 12 degrees; those refused may get a second pass
+  // with a smaller bound (a group left in several vertices costs a lone triangle; the faces are
+  // checked again at their final places below, where a bad one takes its vertices back).
+  for (const double corner_deg : {smallest_corner_deg, options.second_pass_corner_deg.value_or(smallest_corner_deg)})
+    for (bool changed = true; changed;) {
+      collapse_corner_deg = corner_deg;
+      changed = false;
+      for (std::size_t k = 0; k < m.num_edges(); ++k) {
+        const Edge e(k);
+        if (m.is_removed(e)) continue;
+        const Vertex v0 = m.vertex(e, 0), v1 = m.vertex(e, 1);
+        if (label[v0] != label[v1]) continue;
+        const std::size_t o0 = original[v0], o1 = original[v1];
+        if (feature[v0] && feature[v1] && (!is_feature_edge(o0, o1) || (is_corner(o0) && is_corner(o1)))) continue;
+        if (!CGAL::Euler::does_satisfy_link_condition(e, m)) continue;
+        // The data kept: a feature vertex's over a free one's, a corner's over the rest of a feature.
+        const bool keep_v0 = feature[v0] && (!feature[v1] || is_corner(o0));
+        const Vertex kept = keep_v0 ? v0 : v1, gone = keep_v0 ? v1 : v0;
+        if (!keeps_faces_good(gone, kept, final_place(kept))) continue;
+        const Point p = m.point(kept);
+        const bool f = feature[kept];
+        const std::size_t o = original[kept], l = label[kept], o_gone = original[gone];
+        if (feature[gone] && f) {  // the feature's next vertex after `gone` becomes the kept one's neighbour
+          auto& kept_along = along_feature[o];
+          kept_along.erase(std::find(kept_along.begin(), kept_along.end(), o_gone));
+          for (std::size_t next : along_feature[o_gone]) {
+            if (next == o) continue;
+            std::replace(along_feature[next].begin(), along_feature[next].end(), o_gone, o);
+            kept_along.push_back(next);
+          }
+          along_feature[o_gone].clear();
         }
-        along_feature[o_gone].clear();
+        const Vertex survivor = CGAL::Euler::collapse_edge(e, m);
+        m.point(survivor) = p, feature[survivor] = f, original[survivor] = o, label[survivor] = l;
+        changed = true;
       }
-      const Vertex survivor = CGAL::Euler::collapse_edge(e, m);
-      m.point(survivor) = p, feature[survivor] = f, original[survivor] = o, label[survivor] = l;
-      changed = true;
     }
-  }
 
   // Every vertex to its final place, except those of a group that some refused collapse left in
   // several vertices (they would coincide); a face that is not good takes its vertices back to

@@ -49,12 +49,18 @@ void vertex_frames(const Mesh& m, const CrossField& field, Field& out) {
   }
 }
 
+// How many quarter turns about n bring the direction q (a cross) closest to `towards`.
+int closest_turn_count(const Vector& q, const Vector& n, const Vector& towards) {
+  const Vector t = CGAL::cross_product(n, q);
+  const double along[4] = {q * towards, t * towards, -(q * towards), -(t * towards)};
+  return int(std::max_element(std::begin(along), std::end(along)) - std::begin(along));
+}
+
 // The direction q (a cross about n) turned by a quarter turn multiple to lie closest to `towards`.
 Vector closest_turn(const Vector& q, const Vector& n, const Vector& towards) {
   const Vector t = CGAL::cross_product(n, q);
   const Vector candidates[4] = {q, t, -q, -t};
-  return *std::max_element(std::begin(candidates), std::end(candidates),
-                           [&](const Vector& a, const Vector& b) { return a * towards < b * towards; });
+  return candidates[closest_turn_count(q, n, towards)];
 }
 
 // j's direction turned to lie closest to i's.
@@ -318,6 +324,10 @@ std::array<int, 2> lattice_step(const Mesh& m, const PositionField& pf, std::siz
   const Compatible c =
       compatible_points(frame_of(pf, i, pf.lattice_point[i]), matched_frame_of(pf, i, j), middle, pf.spacing);
   return {c.ki[0] - c.kj[0], c.ki[1] - c.kj[1]};
+}
+
+int quarter_turns(const PositionField& pf, std::size_t i, std::size_t j) {
+  return closest_turn_count(pf.direction[j], pf.normal[j], pf.direction[i]);
 }
 
 }  // namespace auxmesh::internal

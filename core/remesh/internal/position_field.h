@@ -38,4 +38,9 @@ PositionField smooth_position_field(const Mesh& triangles, const CrossField& fie
 /// i's directions with j's cross turned to match: (0, 0) when they are the same point.
 std::array<int, 2> lattice_step(const Mesh& triangles, const PositionField& field, std::size_t i, std::size_t j);
 
+/// The quarter turns k (0 to 3) that bring j's direction closest to i's: j's cross turned k times
+/// about j's normal is the one lattice_step compares with i's. Around a triangle the three turns
+/// sum to a multiple of 4 unless the cross field has a singularity inside it.
+int quarter_turns(const PositionField& field, std::size_t i, std::size_t j);
+
 }  // namespace auxmesh::internal

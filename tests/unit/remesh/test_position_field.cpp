@@ -72,7 +72,8 @@ TEST(CollapseToLattice, flat_square_collapses_onto_its_lattice_keeping_the_topol
   const internal::PositionField field =
       internal::smooth_position_field(s.triangles, s.field, on_border, {.spacing = spacing});
   const internal::SurfaceProjection surface(s.triangles);
-  const auto lattice = internal::collapse_to_lattice(s.triangles, s.border_edge, field, surface);
+  const auto lattice = internal::collapse_to_lattice(s.triangles, s.border_edge, field,
+                                                     internal::edge_lattice_steps(s.triangles, field), surface);
   ASSERT_TRUE(lattice.has_value());
   const Mesh& m = lattice->triangles;
   ASSERT_NO_THROW(

@@ -192,6 +192,17 @@ TEST_P(RemeshGenerated, keeps_every_invariant) {
   EXPECT_GT(r.regular_fraction, 0.75) << s.name;
 }
 
+// The same with the lattice's steps made consistent by the flow first (--lattice-flow).
+TEST_P(RemeshGenerated, keeps_every_invariant_with_the_lattice_flow) {
+  const Surface s = generated_surfaces()[GetParam()];
+  const Mesh input = checked(s.soup);
+  RemeshOptions options = with_cell(s.cell);
+  options.lattice_flow = true;
+  const RemeshResult r = remesh_to_quads(input, options);
+  expect_valid_remesh(input, r, s.cell, s.name + " (lattice flow)");
+  EXPECT_GT(r.regular_fraction, 0.75) << s.name;
+}
+
 INSTANTIATE_TEST_SUITE_P(Surfaces, RemeshGenerated, ::testing::Range(0, int(generated_surfaces().size())));
 
 TEST(Remesh, genus_two_plate_keeps_its_sharp_edges_as_quad_edges) {
@@ -289,6 +300,15 @@ TEST_P(RemeshSharedMesh, keeps_every_invariant) {
   const Mesh input = checked(read_polygon_soup(file));
   const RemeshResult r = remesh_to_quads(input, with_quads(1500));
   expect_valid_remesh(input, r, r.cell, GetParam(), true);
+}
+
+TEST_P(RemeshSharedMesh, keeps_every_invariant_with_the_lattice_flow) {
+  AUXMESH_SHARED_FILE_OR_SKIP(file, GetParam());
+  const Mesh input = checked(read_polygon_soup(file));
+  RemeshOptions options = with_quads(1500);
+  options.lattice_flow = true;
+  const RemeshResult r = remesh_to_quads(input, options);
+  expect_valid_remesh(input, r, r.cell, GetParam() + " (lattice flow)", true);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RemeshSharedMesh,
