@@ -40,6 +40,13 @@ internal::PositionField position_field(const Mesh& m, const internal::CrossField
   return internal::smooth_position_field(m, cross, std::vector<bool>(m.number_of_vertices(), true), {.spacing = 2.5});
 }
 
+// The cross field along x on every face (the vertices' first directions are any of x, y, -x, -y).
+internal::PositionField field_along_x(const Mesh& m) {
+  internal::CrossField cross;
+  cross.direction.assign(m.number_of_faces(), Vector(1, 0, 0));
+  return position_field(m, cross);
+}
+
 std::size_t count_torn(const internal::FaceStepSums& sums) {
   std::size_t torn = 0;
   for (std::size_t f = 0; f < sums.sum.size(); ++f)
@@ -64,9 +71,7 @@ std::vector<Edge> edges_to_tear(const Mesh& m, Point avoid, double avoid_radius)
 
 TEST(ConsistentLatticeSteps, torn_steps_of_a_flat_field_are_put_back_exactly) {
   const Mesh m = flat_square();
-  internal::CrossField cross;
-  cross.direction.assign(m.number_of_faces(), Vector(1, 0, 0));
-  const internal::PositionField field = position_field(m, cross);
+  const internal::PositionField field = field_along_x(m);
   const std::vector<internal::LatticeStep> steps = internal::edge_lattice_steps(m, field);
   const internal::FaceStepSums before = internal::face_step_sums(m, field, steps);
   for (Face f : m.faces()) {
@@ -138,9 +143,7 @@ TEST(ConsistentLatticeSteps, a_quarter_turn_keeps_its_singular_triangles_and_eve
 
 TEST(ConsistentLatticeSteps, lattice_points_follow_zero_steps_into_one_point) {
   const Mesh m = flat_square();
-  internal::CrossField cross;
-  cross.direction.assign(m.number_of_faces(), Vector(1, 0, 0));
-  const internal::PositionField field = position_field(m, cross);
+  const internal::PositionField field = field_along_x(m);
   const std::vector<internal::LatticeStep> steps = internal::edge_lattice_steps(m, field);
   const internal::PositionField followed = internal::lattice_points_following(m, field, steps);
   // The steps were consistent: the points solved again are the field's own (one lattice).
