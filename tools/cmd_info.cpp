@@ -1,5 +1,6 @@
 // `auxmesh info IN [--allow-non-quads]`: the topology of a mesh file, and whether
-// `auxmesh extract` can process it (and if not, why). Exit code 1 when it cannot.
+// `auxmesh extract` can process it (and if not, why; a valid mesh that is not pure quads it
+// remeshes first). Exit code 1 when it cannot.
 #include "core/mesh/errors.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/mesh_topology.h"
@@ -52,8 +53,16 @@ void run_info(const InfoArguments& arguments) {
   MeshCheckOptions options;
   options.allow_non_quads = arguments.allow_non_quads;
   Mesh mesh;
+  // A valid mesh with faces other than quads is what extract remeshes to quads first.
+  bool remeshed_first = false;
   try {
-    mesh = build_checked_mesh(soup, arguments.input, options);
+    try {
+      mesh = build_checked_mesh(soup, arguments.input, options);
+    } catch (const InvalidOptionError& not_quads) {
+      if (not_quads.field != "allow_non_quads") throw;
+      mesh = build_checked_mesh(soup, arguments.input, {.allow_non_quads = true});
+      remeshed_first = true;
+    }
   } catch (const InvalidInputError& error) {
     std::cout << "vertices in the file: " << soup.points.size() << "\n"
               << "faces: " << soup.faces.size() << "\n"
@@ -73,7 +82,11 @@ void run_info(const InfoArguments& arguments) {
             << "boundary loops: " << stats.boundary_loops << "\n"
             << "Euler characteristic: " << stats.euler_characteristic << "\n"
             << "genus: " << stats.genus << "\n"
-            << "auxmesh extract can process it" << (arguments.allow_non_quads ? " with --allow-non-quads" : "") << "\n";
+            << "auxmesh extract can process it"
+            << (remeshed_first              ? ": it remeshes it to quads first (--allow-non-quads keeps its faces)"
+                : arguments.allow_non_quads ? " with --allow-non-quads"
+                                            : "")
+            << "\n";
   nlohmann::json json = {{"file", arguments.input},
                          {"vertices", stats.vertices},
                          {"edges", stats.edges},
@@ -82,7 +95,8 @@ void run_info(const InfoArguments& arguments) {
                          {"boundary_loops", stats.boundary_loops},
                          {"euler_characteristic", stats.euler_characteristic},
                          {"genus", stats.genus},
-                         {"extract_can_process", true}};
+                         {"extract_can_process", true},
+                         {"remeshed_to_quads_first", remeshed_first}};
   if (!arguments.quality && arguments.distance_to.empty()) return print_json(json);
   const QuadMeshQuality quality = measure_quad_mesh(mesh);
   json.update({{"irregular_vertices", quality.irregular_vertices}, {"regular_fraction", quality.regular_fraction}});

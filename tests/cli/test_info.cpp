@@ -38,22 +38,32 @@ TEST(CliInfo, reports_the_topology_of_a_valid_quad_mesh) {
                                       "genus: 0", "auxmesh extract can process it"}));
 }
 
-TEST(CliInfo, explains_why_extract_cannot_process_a_mesh_and_exits_1) {
+TEST(CliInfo, a_valid_mesh_that_is_not_pure_quads_is_remeshed_first_or_kept_with_the_flag) {
   ScratchFolder folder;
   const auto file = folder.write("mixed.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nf 1 2 3 4\nf 2 5 3\n");
+  const auto remeshed = info(file);
+  EXPECT_EQ(remeshed.exit_code, 0) << remeshed.output;
+  const auto lines = lines_of(remeshed.output);
+  ASSERT_GE(lines.size(), 3u) << remeshed.output;
+  EXPECT_EQ(lines[1], "faces by size: 1 triangle, 1 quad");
+  EXPECT_NE(remeshed.output.find("\nboundary loops: 1\n"), std::string::npos) << remeshed.output;
+  EXPECT_EQ(lines.back(),
+            "auxmesh extract can process it: it remeshes it to quads first (--allow-non-quads keeps its faces)");
+
+  const auto allowed = info(file, " --allow-non-quads");
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_EQ(lines_of(allowed.output).back(), "auxmesh extract can process it with --allow-non-quads");
+}
+
+TEST(CliInfo, explains_why_extract_cannot_process_a_mesh_and_exits_1) {
+  ScratchFolder folder;
+  // Two triangles with opposite orientations across their shared edge: not orientable as given.
+  const auto file = folder.write("flipped.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\nf 2 3 4\n");
   const auto refused = info(file);
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
   const auto lines = lines_of(refused.output);
   ASSERT_GE(lines.size(), 3u) << refused.output;
-  EXPECT_EQ(lines[1], "faces by size: 1 triangle, 1 quad");
-  EXPECT_EQ(lines.back(), "auxmesh extract cannot process it: " + file.string() +
-                              ": face 1 has 3 corners: the mesh must be pure quads; --allow-non-quads turns such "
-                              "faces into gap faces");
-
-  const auto allowed = info(file, " --allow-non-quads");
-  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
-  EXPECT_NE(allowed.output.find("\nboundary loops: 1\n"), std::string::npos) << allowed.output;
-  EXPECT_EQ(lines_of(allowed.output).back(), "auxmesh extract can process it with --allow-non-quads");
+  EXPECT_EQ(lines.back().rfind("auxmesh extract cannot process it: " + file.string() + ": ", 0), 0u) << refused.output;
 }
 
 TEST(CliInfo, unreadable_files_are_an_error_with_exit_code_1) {
