@@ -5,6 +5,7 @@
 #include "core/mesh/mesh_measures.h"
 #include "core/remesh/internal/collapse_to_lattice.h"
 #include "core/remesh/internal/cross_field.h"
+#include "core/remesh/internal/feature_corners.h"
 #include "core/remesh/internal/pair_triangles.h"
 #include "core/remesh/internal/position_field.h"
 #include "core/remesh/internal/relax_quads.h"
@@ -74,10 +75,24 @@ FeatureTriangles isotropic_triangles(const Mesh& reference, double& length, doub
     if (constrained[e]) ++out.sharp_edges;
     if (triangles.is_border(e)) constrained[e] = true;
   }
+  // The polylines' corners stay: CGAL collapses constrained edges, and so cut acute corners off.
+  // A turn over 45 degrees (a square's corner or sharper) is one; smaller turns, as along a
+  // scanned hole's jagged border, are the remesher's to smooth.
+  auto corner = triangles.add_property_map<Vertex, bool>("v:remesh_corner", false).first;
+  for (Vertex v : triangles.vertices()) {
+    std::vector<Vertex> along;
+    for (Halfedge h : CGAL::halfedges_around_target(v, triangles))
+      if (constrained[triangles.edge(h)]) along.push_back(triangles.source(h));
+    if (along.empty()) continue;
+    corner[v] = along.size() != 2 || internal::feature_turns_sharply(triangles.point(along[0]), triangles.point(v),
+                                                                     triangles.point(along[1]), 45);
+  }
   const auto remesh = [&] {
-    PMP::isotropic_remeshing(
-        faces(triangles), length, triangles,
-        CGAL::parameters::number_of_iterations(4).edge_is_constrained_map(constrained).number_of_relaxation_steps(2));
+    PMP::isotropic_remeshing(faces(triangles), length, triangles,
+                             CGAL::parameters::number_of_iterations(4)
+                                 .edge_is_constrained_map(constrained)
+                                 .vertex_is_constrained_map(corner)
+                                 .number_of_relaxation_steps(2));
   };
   remesh();
   if (quads_wanted) {
@@ -96,6 +111,7 @@ FeatureTriangles isotropic_triangles(const Mesh& reference, double& length, doub
     out.feature_point[triangles.vertex(e, 0).idx()] = out.feature_point[triangles.vertex(e, 1).idx()] = true;
   }
   triangles.remove_property_map(constrained);
+  triangles.remove_property_map(corner);
   return out;
 }
 

@@ -1,4 +1,5 @@
 #include "core/remesh/internal/collapse_to_lattice.h"
+#include "core/remesh/internal/feature_corners.h"
 
 #include <CGAL/boost/graph/Euler_operations.h>
 
@@ -69,13 +70,11 @@ std::optional<LatticeMesh> collapse_to_lattice(const Mesh& triangles, const std:
   const auto is_feature_edge = [&](std::size_t a, std::size_t b) {
     return std::find(along_feature[a].begin(), along_feature[a].end(), b) != along_feature[a].end();
   };
-  // A corner: where features meet or end, or where one turns by more than 30 degrees (it stays).
+  // A corner stays: where features meet or end, or where one turns by more than 30 degrees.
   const auto is_corner = [&](std::size_t a) {
-    if (along_feature[a].size() != 2) return true;
-    const Point& p = triangles.point(Vertex(a));
-    const Vector in = p - triangles.point(Vertex(along_feature[a][0])),
-                 out = triangles.point(Vertex(along_feature[a][1])) - p;
-    return in * out < std::cos(30.0 * std::numbers::pi / 180) * std::sqrt(in.squared_length() * out.squared_length());
+    const auto& along = along_feature[a];
+    return along.size() != 2 || feature_turns_sharply(triangles.point(Vertex(along[0])), triangles.point(Vertex(a)),
+                                                      triangles.point(Vertex(along[1])), 30);
   };
 
   // Vertices sharing a lattice point, joined over the edges between them. A group's feature

@@ -206,6 +206,31 @@ TEST(Remesh, genus_two_plate_keeps_its_sharp_edges_as_quad_edges) {
   }
 }
 
+// A flat sheet with a 45 degree corner, a square one and a reflex one: CGAL's isotropic remeshing
+// alone cuts the acute corner off by a quad edge; every route keeps each corner as a vertex, so
+// the sheet is reproduced exactly (Hausdorff at rounding level).
+TEST(Remesh, flat_sheet_keeps_its_acute_square_and_reflex_corners) {
+  PolygonSoup soup;
+  soup.points = {{0, 0, 0}, {2, 0, 0}, {4, 0, 0}, {2, 2, 0}, {2, 1, 0}, {1, 1, 0}, {0, 2, 0}};
+  // An outline (0,0) (4,0) (2,2) (2,1) (1,1) (0,2): 45 degrees at (4,0), a reflex corner at (2,1).
+  soup.faces = {{0, 1, 5, 6}, {1, 4, 5}, {1, 2, 4}, {2, 3, 4}};
+  const Mesh input = checked(soup);
+  for (const RemeshMethod method : {RemeshMethod::position_field, RemeshMethod::triangle_pairing}) {
+    RemeshOptions options = with_cell(0.5);
+    options.method = method;
+    const RemeshResult r = remesh_to_quads(input, options);
+    const std::string name = method == RemeshMethod::position_field ? "field" : "pairing";
+    expect_valid_remesh(input, r, 0.5, name);
+    for (const auto& corner :
+         {Point(0, 0, 0), Point(4, 0, 0), Point(2, 2, 0), Point(2, 1, 0), Point(1, 1, 0), Point(0, 2, 0)}) {
+      double nearest = INFINITY;
+      for (Vertex v : r.quads.vertices()) nearest = std::min(nearest, CGAL::squared_distance(r.quads.point(v), corner));
+      EXPECT_LT(nearest, 1e-18) << name << ": " << corner;
+    }
+    EXPECT_LT(r.hausdorff, 1e-9) << name;
+  }
+}
+
 // The field's lattice leaves singular vertices only where the field has them or its lattice
 // cannot close: on a developable tube (no field singularity) nearly none, on a sphere (eight)
 // far fewer than the pairing of isotropic triangles; both methods keep every invariant.
