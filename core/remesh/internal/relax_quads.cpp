@@ -62,37 +62,71 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
   std::vector<Vector> reference(m.number_of_faces());
   for (Face f : m.faces()) reference[f.idx()] = surface.closest(mean_point(corners_of(m, f))).normal;
   const double max_gap2 = 0.25 * edge_length * edge_length;
+  // Moving v to `target` keeps every face around it convex, not turned (further) against the
+  // surface, and no sharper than it was or than 30 degrees.
+  const auto keeps_faces = [&](Vertex v, const Point& target) {
+    for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
+      const FaceShape before = shape_of_polygon(corners_of(m, f));
+      const FaceShape after = shape_of_polygon(corners_of(m, f, v, target));
+      const Vector& r = reference[f.idx()];
+      const double facing_before = before.normal * r / std::sqrt(before.normal.squared_length());
+      const double facing_after = after.normal * r / std::sqrt(after.normal.squared_length());
+      const bool turned = facing_after <= 0 && facing_after < facing_before;
+      if (!after.convex || turned || after.sharpest < std::min(before.sharpest, 30.0)) return false;
+    }
+    return true;
+  };
+  const auto mean_reference_normal = [&](Vertex v) {
+    Vector normal(0, 0, 0);
+    for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) normal = normal + reference[f.idx()];
+    return normal / std::sqrt(normal.squared_length());
+  };
+  const auto movable = [&](Vertex v) { return !fixed[v.idx()] && !m.is_border(v); };
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     for (Vertex v : m.vertices()) {
-      if (fixed[v.idx()] || m.is_border(v)) continue;
+      if (!movable(v)) continue;
       const Point p = m.point(v);
-      Vector centre_sum(0, 0, 0), normal(0, 0, 0);
+      Vector centre_sum(0, 0, 0);
       int n = 0;
       for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
-        const auto c = corners_of(m, f);
-        centre_sum = centre_sum + (mean_point(c) - CGAL::ORIGIN);
-        normal = normal + reference[f.idx()];
+        centre_sum = centre_sum + (mean_point(corners_of(m, f)) - CGAL::ORIGIN);
         ++n;
       }
-      normal = normal / std::sqrt(normal.squared_length());
+      const Vector normal = mean_reference_normal(v);
       const Vector step = (CGAL::ORIGIN + centre_sum / n) - p;
-      Point target = p + (step - (step * normal) * normal);
-      const SurfaceProjection::Hit hit = surface.closest(target);
-      if (CGAL::squared_distance(hit.point, target) <= max_gap2 && hit.normal * normal > 0) target = hit.point;
-      bool keep = true;
-      for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
-        const FaceShape before = shape_of_polygon(corners_of(m, f));
-        const FaceShape after = shape_of_polygon(corners_of(m, f, v, target));
-        const Vector& r = reference[f.idx()];
-        const double facing_before = before.normal * r / std::sqrt(before.normal.squared_length());
-        const double facing_after = after.normal * r / std::sqrt(after.normal.squared_length());
-        const bool turned = facing_after <= 0 && facing_after < facing_before;
-        if (!after.convex || turned || after.sharpest < std::min(before.sharpest, 30.0)) {
-          keep = false;
+      // Onto the surface, or not at all: a tangential step alone leaves it, and steps add up.
+      const Point tangent_target = p + (step - (step * normal) * normal);
+      const SurfaceProjection::Hit hit = surface.closest(tangent_target);
+      if (CGAL::squared_distance(hit.point, tangent_target) > max_gap2 || hit.normal * normal <= 0) continue;
+      if (keeps_faces(v, hit.point)) m.point(v) = hit.point;
+    }
+  }
+  // Vertices whose moves were refused (new points the split left on a face's plane, where
+  // projecting them would have folded a quad) stay off the surface; each goes as far towards
+  // its closest point as the same conditions allow (all the way, half, a quarter...).
+  for (int pass = 0; pass < 2; ++pass) {
+    for (Vertex v : m.vertices()) {
+      if (!movable(v)) continue;
+      const Point p = m.point(v);
+      const SurfaceProjection::Hit hit = surface.closest(p);
+      const double gap2 = CGAL::squared_distance(hit.point, p);
+      if (gap2 <= 1e-12 * max_gap2 || gap2 > 16 * max_gap2 || hit.normal * mean_reference_normal(v) <= 0) continue;
+      // A long move can take a face to where the surface faces another way (a small part):
+      // each face must also face the surface's normal where it then lies.
+      const auto faces_the_surface = [&](const Point& target) {
+        for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
+          const auto corners = corners_of(m, f, v, target);
+          if (shape_of_polygon(corners).normal * surface.closest(mean_point(corners)).normal <= 0) return false;
+        }
+        return true;
+      };
+      for (double fraction = 1; fraction > 0.1; fraction /= 2) {
+        const Point target = p + fraction * (hit.point - p);
+        if (keeps_faces(v, target) && faces_the_surface(target)) {
+          m.point(v) = target;
           break;
         }
       }
-      if (keep) m.point(v) = target;
     }
   }
 }
