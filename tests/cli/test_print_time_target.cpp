@@ -1,7 +1,7 @@
 // Issue 13's target, as the paper printed (no supports, no infill) at 100 mm: a lattice prints in at
 // most half its solid's time with at most a quarter of its filament (PrusaSlicer). Measured with the
 // settings docs/printing.md arrives at: single-wall struts (`lattice --single-wall`: 0.8 mm wide, one
-// 0.4 mm line thick), the goblet's own quads and the vase remeshed at 28 mm cells, both meshes sliced
+// 0.4 mm line thick), the goblet's own quads and the vase remeshed at 26 mm cells, both meshes sliced
 // with `estimate --thin-struts`. Four slices at 100 mm: about a minute here.
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/solid_check.h"
@@ -14,12 +14,15 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace auxmesh {
 namespace {
 
+// `absent_repairs`: repairs the lattice report must not list (each would change what is printed).
 void expect_time_and_filament_ratios_at_most(const std::string& model, const std::string& lattice_flags,
-                                             double time_at_most, double filament_at_most) {
+                                             double time_at_most, double filament_at_most,
+                                             const std::vector<std::string>& absent_repairs) {
   if (!test::tool_installed("prusa-slicer")) GTEST_SKIP() << "prusa-slicer not installed";
   test::ScratchFolder folder;
   const auto lattice = folder.file("lattice.stl"), solid = folder.file("solid.obj");
@@ -31,6 +34,9 @@ void expect_time_and_filament_ratios_at_most(const std::string& model, const std
   const auto report = nlohmann::json::parse(test::file_bytes(lattice_report));
   EXPECT_DOUBLE_EQ(report["strut_width_mm"].get<double>(), 0.8);
   EXPECT_DOUBLE_EQ(report["strut_thickness_mm"].get<double>(), 0.4);
+  for (const auto& repair : report["repairs"])
+    for (const std::string& absent : absent_repairs)
+      EXPECT_FALSE(repair["action"] == absent && repair["count"].get<int>() > 0) << model << ": " << repair;
   // The lattice the slicer gets is a solid: checked exactly here, then by PrusaSlicer and admesh.
   const SolidCheck check =
       check_solid(build_checked_mesh(read_polygon_soup(lattice), lattice.string(), {.require_quads = false}));
@@ -55,13 +61,14 @@ void expect_time_and_filament_ratios_at_most(const std::string& model, const std
 }
 
 TEST(CliPrintTime, goblet_lattice_prints_in_half_the_solids_time_with_a_quarter_of_its_filament) {
-  expect_time_and_filament_ratios_at_most("goblet", "", 0.5, 0.25);
+  expect_time_and_filament_ratios_at_most("goblet", "", 0.5, 0.25, {});
 }
 
-// The vase reached 0.497 with the global pairing before its annealing; with it, 0.584 (its 28 mm
-// lattice pairs differently): the target's half is not reached for the vase (docs/printing.md).
-TEST(CliPrintTime, vase_lattice_prints_in_under_two_thirds_of_the_solids_time_with_a_quarter_of_its_filament) {
-  expect_time_and_filament_ratios_at_most("vase", "--cell 28", 0.65, 0.25);
+// The vase at 26 mm cells: 0.480 of the solid's time, 0.044 of its filament. A lattice whose faces had
+// to be closed as plates (filled_colliding_faces) prints 0.49-0.58 instead (docs/printing.md, 2.3:
+// the annealed pairing's 28 mm lattice closes 12), so the vase's lattice must have none.
+TEST(CliPrintTime, vase_lattice_prints_in_half_the_solids_time_with_a_quarter_of_its_filament) {
+  expect_time_and_filament_ratios_at_most("vase", "--cell 26", 0.5, 0.25, {"filled_colliding_faces"});
 }
 
 }  // namespace
