@@ -32,6 +32,34 @@ struct TemporaryFolder {
   }
 };
 
+// Writes "key = value" lines as a PrusaSlicer config, a later line replacing an earlier one of the
+// same key (in its place): PrusaSlicer refuses a config with a key twice ("duplicate key name"), and
+// --slicer-set goes over auxmesh's own settings, --thin-struts' and the machine's.
+void write_slicer_config(const std::filesystem::path& file, const std::vector<std::string>& lines) {
+  auto key_of = [](const std::string& line) {
+    std::string key = line.substr(0, line.find('='));
+    while (!key.empty() && key.back() == ' ') key.pop_back();
+    return key;
+  };
+  std::vector<std::string> kept;
+  for (const std::string& line : lines) {
+    const auto same_key = std::find_if(kept.begin(), kept.end(),
+                                       [&](const std::string& earlier) { return key_of(earlier) == key_of(line); });
+    if (same_key == kept.end())
+      kept.push_back(line);
+    else
+      *same_key = line;
+  }
+  std::ofstream ini(file);
+  for (const std::string& line : kept) ini << line << "\n";
+}
+
+std::string config_line(const char* key, double value) {
+  std::ostringstream s;
+  s << key << " = " << value;
+  return s.str();
+}
+
 }  // namespace
 
 bool prusa_slicer_available() {
@@ -61,11 +89,7 @@ namespace {
 // default, reprap, ignores them); the planner takes the smaller of the move's and the axes' limit.
 FdmMachine machine(const char* name, const char* profile, double axes, double extruding, double travel, double feedrate,
                    double jerk, double travel_speed) {
-  auto set = [](const char* key, double value) {
-    std::ostringstream s;
-    s << key << " = " << value;
-    return s.str();
-  };
+  const auto set = config_line;
   return {name,
           profile,
           {"gcode_flavor = marlin2", set("machine_max_acceleration_x", axes), set("machine_max_acceleration_y", axes),
@@ -127,16 +151,20 @@ bool run_prusa_slicer(const TemporaryFolder& folder, const std::string& argument
 std::optional<SlicerEstimate> slice_fdm(const TemporaryFolder& folder, const std::filesystem::path& stl,
                                         const PrintEstimateOptions& options, std::string& note) {
   const auto config = folder.path / "auxmesh.ini", gcode = folder.path / "out.gcode";
-  {
-    // The paper's comparison: no supports, no infill; no skirt or brim so only the part counts.
-    std::ofstream ini(config);
-    ini << "fill_density = 0%\nsupport_material = " << (options.supports ? 1 : 0) << "\nskirts = 0\nbrim_width = 0\n"
-        << "layer_height = " << options.layer_height << "\nfirst_layer_height = " << options.layer_height << "\n"
-        << "nozzle_diameter = " << options.nozzle_diameter << "\n"
-        << "filament_diameter = " << options.filament_diameter << "\nfilament_density = " << options.density << "\n"
-        << "bed_shape = 0x0,1000x0,1000x1000,0x1000\nmax_print_height = 1000\n";
-    for (const std::string& setting : options.slicer_settings) ini << setting << "\n";
-  }
+  // The paper's comparison: no supports, no infill; no skirt or brim so only the part counts.
+  std::vector<std::string> lines = {"fill_density = 0%",
+                                    config_line("support_material", options.supports ? 1 : 0),
+                                    "skirts = 0",
+                                    "brim_width = 0",
+                                    config_line("layer_height", options.layer_height),
+                                    config_line("first_layer_height", options.layer_height),
+                                    config_line("nozzle_diameter", options.nozzle_diameter),
+                                    config_line("filament_diameter", options.filament_diameter),
+                                    config_line("filament_density", options.density),
+                                    "bed_shape = 0x0,1000x0,1000x1000,0x1000",
+                                    "max_print_height = 1000"};
+  lines.insert(lines.end(), options.slicer_settings.begin(), options.slicer_settings.end());
+  write_slicer_config(config, lines);
   if (!run_prusa_slicer(folder, "--export-gcode --load " + shell_quote(config.string()) + " --center 500,500", gcode,
                         stl)) {
     note = "prusa-slicer failed to slice the mesh: geometric estimate only";
@@ -173,18 +201,22 @@ std::optional<SlicerEstimate> slice_sla(const TemporaryFolder& folder, const std
                                         const PrintEstimateOptions& options, bool rotate, std::string& note) {
   const ResinPrinter& r = options.resin;
   const auto config = folder.path / "sla.ini", archive = folder.path / "out.sl1", summary = folder.path / "config.ini";
-  {
-    std::ofstream ini(config);
-    ini << "display_width = " << r.display_width << "\ndisplay_height = " << r.display_height << "\n"
-        << "display_pixels_x = " << r.pixels_x << "\ndisplay_pixels_y = " << r.pixels_y << "\n"
-        << "bed_shape = 0x0," << r.display_width << "x0," << r.display_width << "x" << r.display_height << ",0x"
-        << r.display_height << "\nmax_print_height = " << r.max_print_height << "\n"
-        << "layer_height = " << r.layer_height << "\ninitial_layer_height = " << r.layer_height << "\n"
-        << "material_density = " << r.resin_density << "\n"
-        << "supports_enable = " << (options.supports ? 1 : 0) << "\npad_enable = " << (options.supports ? 1 : 0)
-        << "\n";
-    for (const std::string& setting : options.slicer_settings) ini << setting << "\n";
-  }
+  std::ostringstream bed;
+  bed << "bed_shape = 0x0," << r.display_width << "x0," << r.display_width << "x" << r.display_height << ",0x"
+      << r.display_height;
+  std::vector<std::string> lines = {config_line("display_width", r.display_width),
+                                    config_line("display_height", r.display_height),
+                                    config_line("display_pixels_x", r.pixels_x),
+                                    config_line("display_pixels_y", r.pixels_y),
+                                    bed.str(),
+                                    config_line("max_print_height", r.max_print_height),
+                                    config_line("layer_height", r.layer_height),
+                                    config_line("initial_layer_height", r.layer_height),
+                                    config_line("material_density", r.resin_density),
+                                    config_line("supports_enable", options.supports ? 1 : 0),
+                                    config_line("pad_enable", options.supports ? 1 : 0)};
+  lines.insert(lines.end(), options.slicer_settings.begin(), options.slicer_settings.end());
+  write_slicer_config(config, lines);
   char center[64];
   std::snprintf(center, sizeof center, " --center %g,%g", r.display_width / 2, r.display_height / 2);
   if (!run_prusa_slicer(folder,

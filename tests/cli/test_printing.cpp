@@ -91,6 +91,26 @@ TEST(CliPrinting, thin_strut_settings_and_slicer_settings_reach_the_report) {
   EXPECT_NE(bad.output.find("--slicer-set retract_length: expected KEY=VALUE"), std::string::npos) << bad.output;
 }
 
+// A --slicer-set key that --thin-struts (or auxmesh itself) also sets replaces it: PrusaSlicer
+// refuses a config with a key twice, and this slice fell back to the geometric estimate.
+TEST(CliPrinting, slicer_set_replaces_a_thin_strut_setting) {
+  if (!test::tool_installed("prusa-slicer")) GTEST_SKIP() << "prusa-slicer not installed";
+  ScratchFolder folder;
+  const auto torus = folder.file("torus.obj"), report = folder.file("e.json");
+  ASSERT_EQ(run_auxmesh("model torus --size 30 -o " + shell_quoted(torus)).exit_code, 0);
+  const auto run = run_auxmesh("estimate " + shell_quoted(torus) +
+                               " --thin-struts --slicer-set retract_before_travel=2 --slicer-set layer_height=0.3"
+                               " --report " +
+                               shell_quoted(report));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto j = nlohmann::json::parse(file_bytes(report));
+  ASSERT_TRUE(j.contains("slicer")) << j;
+  EXPECT_FALSE(j.contains("slicer_note")) << j["slicer_note"];
+  // The torus is 8.18 mm high: a 0.2 mm first layer, then the user's 0.3 mm layers: 1 + 27 (at
+  // estimate's own 0.2 mm it would be 41).
+  EXPECT_EQ(j["slicer"]["gcode"]["layers"].get<int>(), 28);
+}
+
 // The printers' machine limits reach PrusaSlicer and the planner: lower accelerations, a longer
 // print, and the planner that times the moves with the same limits stays close to PrusaSlicer.
 TEST(CliPrinting, machine_limits_slow_the_print_as_they_say) {
