@@ -57,6 +57,10 @@ case "${1:-}" in
     # lattice does not fit the default resin printer), each against the solid
     ./build/auxmesh lattice models/goblet.obj -o out/goblet_lattice_single_wall.stl --size 100 --single-wall
     ./build/auxmesh estimate out/goblet_lattice_single_wall.stl --compare out/goblet_100mm.obj --thin-struts --breakdown
+    # the vase remeshed at 26 mm cells, the finest near 28 mm whose lattice closes no colliding faces
+    ./build/auxmesh lattice models/vase.obj -o out/vase_lattice_single_wall.stl --size 100 --cell 26 --single-wall
+    ./build/auxmesh model vase --size 100 -o out/vase_100mm.obj
+    ./build/auxmesh estimate out/vase_lattice_single_wall.stl --compare out/vase_100mm.obj --thin-struts
     ./build/auxmesh lattice models/goblet.obj -o out/goblet_lattice_40.stl --size 40 --printer sla
     ./build/auxmesh model goblet --size 40 -o out/goblet_40mm.obj
     ./build/auxmesh estimate out/goblet_lattice_40.stl --compare out/goblet_40mm.obj --supports

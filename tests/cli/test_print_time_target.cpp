@@ -64,9 +64,10 @@ TEST(CliPrintTime, goblet_lattice_prints_in_half_the_solids_time_with_a_quarter_
   expect_time_and_filament_ratios_at_most("goblet", "", 0.5, 0.25, {});
 }
 
-// The vase at 26 mm cells: 0.480 of the solid's time, 0.044 of its filament. A lattice whose faces had
-// to be closed as plates (filled_colliding_faces) prints 0.49-0.58 instead (docs/printing.md, 2.3:
-// the annealed pairing's 28 mm lattice closes 12), so the vase's lattice must have none.
+// The vase at 26 mm cells: 0.480 of the solid's time, 0.044 of its filament. Lattices of the vase
+// that close three or more faces for collisions (filled_colliding_faces: curved plates) print in
+// 0.49-0.58 instead, those that close none in 0.45-0.50 (docs/printing.md, 2.2 "The vase's cell";
+// the annealed pairing's 28 mm lattice closes 12: 0.584), so the vase's lattice must close none.
 TEST(CliPrintTime, vase_lattice_prints_in_half_the_solids_time_with_a_quarter_of_its_filament) {
   expect_time_and_filament_ratios_at_most("vase", "--cell 26", 0.5, 0.25, {"filled_colliding_faces"});
 }
