@@ -207,6 +207,9 @@ struct LatticeCommand {
                  up.longest_flat_strut_mm);
     if (extracted && !remesh) hint_cell_if_mostly_filled(result, mesh.number_of_faces());
     if (direct) hint_cell_if_mostly_filled(result, mesh.number_of_faces(), " without --triangles direct");
+    if (remeshed)
+      hint_cell_if_faces_closed_for_collisions(result,
+                                               cell.value_or(default_cell_per_strut_width * lattice.strut_width));
     if (wants_report(report)) {
       nlohmann::json j = lattice_report(extracted, result, factor, seconds);
       if (remeshed) j["remesh"] = remesh_report(*remeshed, factor);
@@ -262,6 +265,18 @@ struct LatticeCommand {
                    "hint: %zu of %zu bow tie faces are filled (cells too small for %g mm struts): --cell %g%s "
                    "remeshes to cells that open\n",
                    filled, faces, lattice.strut_width, default_cell_per_strut_width * lattice.strut_width, route);
+  }
+
+  // Faces closed because their holes hit other struts are curved plates: on the remeshed vase three or
+  // more cost a tenth of the print time (docs/printing.md, 2.2 "The vase's cell"), and which faces
+  // collide changes with the cell, so a cell near this one may close none.
+  void hint_cell_if_faces_closed_for_collisions(const LatticeResult& r, double cell_mm) const {
+    for (const Repair& repair : r.repairs)
+      if (repair.action == RepairAction::filled_colliding_faces && repair.count > 0)
+        std::fprintf(stderr,
+                     "hint: %zu faces were closed for collisions (plates, slower to print): a --cell near %g may "
+                     "close none\n",
+                     repair.count, cell_mm);
   }
 
   // Struts as wide as the whole model leave no lattice, and beyond a kilometre (no printer) the

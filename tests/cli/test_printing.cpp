@@ -111,6 +111,35 @@ TEST(CliPrinting, slicer_set_replaces_a_thin_strut_setting) {
   EXPECT_EQ(j["slicer"]["gcode"]["layers"].get<int>(), 28);
 }
 
+// A remeshed lattice that closes faces for collisions says so with its count and suggests another
+// cell (closed faces are plates: docs/printing.md, 2.2 "The vase's cell"); one that closes none is quiet.
+// The vase at 100 mm closes some at 28 mm cells and none at 26 mm.
+TEST(CliPrinting, lattice_hints_another_cell_when_it_closes_faces_for_collisions) {
+  ScratchFolder folder;
+  const auto lattice = folder.file("vase.stl"), report = folder.file("vase.json");
+  auto build = [&](const std::string& cell) {
+    const auto run =
+        run_auxmesh("lattice " + shell_quoted(test::model_file("vase.obj")) + " --size 100 --cell " + cell +
+                    " --single-wall -o " + shell_quoted(lattice) + " --report " + shell_quoted(report));
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    std::size_t closed = 0;
+    const auto j = nlohmann::json::parse(file_bytes(report));
+    for (const auto& repair : j["repairs"])
+      if (repair["action"] == "filled_colliding_faces") closed = repair["count"].get<std::size_t>();
+    return std::make_pair(closed, run.output);
+  };
+  const auto [closed_at_28, output_at_28] = build("28");
+  ASSERT_GT(closed_at_28, 0u) << output_at_28;
+  EXPECT_NE(output_at_28.find("hint: " + std::to_string(closed_at_28) +
+                              " faces were closed for collisions (plates, slower to print): a --cell near 28 may "
+                              "close none"),
+            std::string::npos)
+      << output_at_28;
+  const auto [closed_at_26, output_at_26] = build("26");
+  EXPECT_EQ(closed_at_26, 0u);
+  EXPECT_EQ(output_at_26.find("closed for collisions"), std::string::npos) << output_at_26;
+}
+
 // The printers' machine limits reach PrusaSlicer and the planner: lower accelerations, a longer
 // print, and the planner that times the moves with the same limits stays close to PrusaSlicer.
 TEST(CliPrinting, machine_limits_slow_the_print_as_they_say) {
