@@ -44,17 +44,42 @@ Vertex upper_opposite_corner(const Mesh& mesh, Face f, Halfedge h) {
   return mesh.source(mesh.prev(mesh.opposite(h)));
 }
 
-// Paired quads and internally paired quads, of a region.
-struct Counts {
+// How a move changes the paired quads and the internally paired quads.
+struct Change {
   long paired = 0;
   long internally_paired = 0;
-  bool operator==(const Counts&) const = default;
 };
 
 // One count up and the other not down: the rule that keeps global above greedy.
-bool improves(const Counts& before, const Counts& after) {
-  return (after.paired >= before.paired && after.internally_paired > before.internally_paired) ||
-         (after.paired > before.paired && after.internally_paired >= before.internally_paired);
+bool improves(const Change& change) {
+  return (change.paired >= 0 && change.internally_paired > 0) || (change.paired > 0 && change.internally_paired >= 0);
+}
+
+// internal_bow_tie_credit at an interior vertex v of valence 4, from its four incoming halfedges
+// in incoming_ccw's order.
+int credit_from_corners(const Mesh& mesh, const BowTieUp& up, Vertex v, const Halfedge* corners) {
+  Halfedge move[4];
+  for (int i = 0; i < 4; ++i) {
+    move[i] = corner_move(mesh, up, mesh.face(corners[i]), v);
+    if (move[i] == Halfedge()) return 0;
+  }
+  for (int i = 0; i < 2; ++i) {
+    const int a = i, b = i + 1, c = (i + 2) % 4, d = (i + 3) % 4;
+    if (move[a] != move[b] || move[c] != move[d] || move[a] == move[c]) continue;
+    if (on_shared_edge(mesh, up, move[a]) || on_shared_edge(mesh, up, move[c])) continue;
+    const Vertex u1 = mesh.source(corners[b]), u2 = mesh.source(corners[d]);
+    if (u1 == u2) continue;
+    if (corner_move(mesh, up, mesh.face(corners[b]), u1) == corner_move(mesh, up, mesh.face(corners[c]), u1) ||
+        corner_move(mesh, up, mesh.face(corners[d]), u2) == corner_move(mesh, up, mesh.face(corners[a]), u2))
+      continue;
+    int below = 0;
+    for (int k = 0; k < 4 && below < 2; ++k) {
+      const Face f = mesh.face(corners[k]);
+      if (upper_opposite_corner(mesh, f, up[f.idx()]) == v) ++below;
+    }
+    return below;
+  }
+  return 0;
 }
 
 class GlobalPairing {
@@ -71,8 +96,19 @@ class GlobalPairing {
         edge_stamp_(mesh.number_of_edges(), 0) {
     for (Face f : mesh.faces()) is_quad_[f.idx()] = mesh.degree(f) == 4;
     // Internal bow ties form only at interior vertices of valence 4: the others are never counted.
+    // Their four corners are listed once, and each one's credit is kept for the current pairing.
     may_carry_.assign(mesh.number_of_vertices(), 0);
-    for (Vertex v : mesh.vertices()) may_carry_[v.idx()] = !mesh.is_border(v) && mesh.degree(v) == 4;
+    first_corner_.assign(mesh.number_of_vertices(), 0);
+    std::vector<Halfedge> around;
+    for (Vertex v : mesh.vertices()) {
+      if (mesh.is_border(v)) continue;
+      incoming_ccw(mesh, v, around);
+      if (around.size() != 4) continue;
+      may_carry_[v.idx()] = 1;
+      first_corner_[v.idx()] = corners_of_.size();
+      corners_of_.insert(corners_of_.end(), around.begin(), around.end());
+    }
+    count_all_credits();
   }
 
   GlobalPairingStats run(const std::vector<BowTieUp>& proposals, const GlobalPairingOptions& options) {
@@ -106,9 +142,20 @@ class GlobalPairing {
            !paired(q) && !paired(r);
   }
   void pair(Halfedge h) { up_[mesh_.face(h).idx()] = up_[mesh_.face(mesh_.opposite(h)).idx()] = h; }
-  void grow(std::deque<Halfedge>& seeds) {
+
+  // A vertex's credit depends only on the pairing of its own faces: the credits are kept per
+  // vertex and a move recounts them only at the corners of the faces it changed.
+  const Halfedge* corners_at(Vertex v) const { return &corners_of_[first_corner_[v.idx()]]; }
+  int fresh_credit(Vertex v) const { return credit_from_corners(mesh_, up_, v, corners_at(v)); }
+  void count_all_credits() {
+    credit_.assign(mesh_.number_of_vertices(), 0);
+    for (Vertex v : mesh_.vertices())
+      if (may_carry_[v.idx()]) credit_[v.idx()] = static_cast<signed char>(fresh_credit(v));
+  }
+  // Grows the stripes of `seeds_` (consumed) into the region.
+  void grow() {
     grow_stripes(
-        mesh_, seeds, [this](Halfedge h) { return can_pair_in_region(h); }, [this](Halfedge h) { pair(h); });
+        mesh_, seeds_, [this](Halfedge h) { return can_pair_in_region(h); }, [this](Halfedge h) { pair(h); }, stripe_);
   }
 
   // The region: faces with their partners, so that unpairing it leaves no half bow tie behind.
@@ -123,28 +170,38 @@ class GlobalPairing {
     region_.clear();
   }
 
-  // The counts of the region: its paired quads, and the internally paired quads credited at its
-  // vertices (the only ones a change inside it can affect).
-  Counts region_counts() {
+  // The change of the counts by the region's new pairing against `saved_`: its paired quads, and
+  // the credits at the corners of the quads whose pairing changed (the only ones it can affect).
+  // The new credits wait in `recounted_` until the move is kept.
+  Change region_change() {
     ++stamp_;
-    Counts counts;
-    for (Face f : region_) {
-      counts.paired += paired(f) ? 1 : 0;
+    recounted_.clear();
+    Change change;
+    for (std::size_t i = 0; i < region_.size(); ++i) {
+      const Face f = region_[i];
+      if (up_[f.idx()] == saved_[i]) continue;
+      change.paired += long(paired(f)) - long(saved_[i] != Halfedge());
       for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
         if (vertex_stamp_[v.idx()] == stamp_) continue;
         vertex_stamp_[v.idx()] = stamp_;
-        if (may_carry_[v.idx()]) counts.internally_paired += internal_bow_tie_credit(mesh_, up_, v, corners_);
+        if (!may_carry_[v.idx()]) continue;
+        const int credit = fresh_credit(v);
+        if (credit == credit_[v.idx()]) continue;
+        change.internally_paired += credit - credit_[v.idx()];
+        recounted_.emplace_back(v, static_cast<signed char>(credit));
       }
     }
-    return counts;
+    return change;
+  }
+  void keep_recounted_credits() {
+    for (const auto& [v, credit] : recounted_) credit_[v.idx()] = credit;
   }
 
-  // Keeps the region's new pairing if it is better than `before`; else puts back `saved_`.
-  bool keep_if_better(const Counts& before) {
+  // Keeps the region's new pairing if it is better; else puts back `saved_`.
+  bool keep_if_better() {
     ++stats_.tried_moves;
-    bool same = true;  // then it cannot be better, and need not be counted
-    for (std::size_t i = 0; i < region_.size() && same; ++i) same = up_[region_[i].idx()] == saved_[i];
-    if (!same && improves(before, region_counts())) {
+    if (improves(region_change())) {
+      keep_recounted_credits();
       ++stats_.accepted_moves;
       ++move_;
       for (Face f : region_) changed_at_[f.idx()] = move_;
@@ -179,10 +236,9 @@ class GlobalPairing {
       // part of more than half the quads is nearly the whole other restart, which lost to this
       // one: not worth counting.
       if (2 * region_.size() <= mesh_.number_of_faces()) {
-        const Counts before = region_counts();
         save_region();
         for (Face f : region_) up_[f.idx()] = proposal[f.idx()];
-        keep_if_better(before);
+        keep_if_better();
       }
       done.insert(done.end(), region_.begin(), region_.end());  // marked until the sweep ends
       region_.clear();
@@ -190,9 +246,11 @@ class GlobalPairing {
     for (Face f : done) in_region_[f.idx()] = 0;
   }
 
-  // The bow ties just outside the region, one halfedge each, in the order met.
-  std::vector<Halfedge> bow_ties_around_region() {
-    std::vector<Halfedge> around;
+  // The bow ties just outside the region, one halfedge each, in the order met (in `around_`, kept
+  // until the next call).
+  const std::vector<Halfedge>& bow_ties_around_region() {
+    std::vector<Halfedge>& around = around_;
+    around.clear();
     ++stamp_;
     for (Face f : region_)
       for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
@@ -211,11 +269,11 @@ class GlobalPairing {
   template <class Iterator>
   void regrow_from(Iterator begin, Iterator end) {
     for (Face f : region_) up_[f.idx()] = Halfedge();
-    std::deque<Halfedge> seeds;
+    seeds_.clear();
     for (Iterator h = begin; h != end; ++h)
       for (Halfedge w : {step_up(mesh_, *h), step_down(mesh_, *h), stripe_left(mesh_, *h), stripe_right(mesh_, *h)})
-        if (can_pair_in_region(w)) seeds.push_back(w);
-    grow(seeds);
+        if (can_pair_in_region(w)) seeds_.push_back(w);
+    grow();
     pair_leftovers();
   }
 
@@ -236,8 +294,8 @@ class GlobalPairing {
       for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(q), mesh_))
         if (chosen == Halfedge() && can_pair_in_region(k)) chosen = k;
       if (chosen == Halfedge()) continue;
-      std::deque<Halfedge> seeds{chosen};
-      grow(seeds);
+      seeds_.assign(1, chosen);
+      grow();
     }
   }
 
@@ -247,12 +305,13 @@ class GlobalPairing {
     const Halfedge h = up_[f.idx()];
     if (h == Halfedge()) return true;
     const Vertex corner = upper_opposite_corner(mesh_, f, h);
-    if (!may_carry_[corner.idx()] || internal_bow_tie_credit(mesh_, up_, corner, corners_) == 0) return true;
+    if (!may_carry_[corner.idx()] || credit_[corner.idx()] == 0) return true;
     // A site credits the first two quads below it, in incoming_ccw's order: a third is lost too
     // (where two bow ties of one stripe meet head to head).
     int below = 0;
-    for (Halfedge k : corners_) {
-      const Face g = mesh_.face(k);
+    const Halfedge* corners = corners_at(corner);
+    for (int k = 0; k < 4; ++k) {
+      const Face g = mesh_.face(corners[k]);
       if (upper_opposite_corner(mesh_, g, up_[g.idx()]) != corner) continue;
       if (g == f) return below >= 2;
       ++below;
@@ -305,14 +364,13 @@ class GlobalPairing {
       if (!lost(center)) continue;
       ball_around(center);
       if (tried_at_[center.idx()] == 0 || changed_since_tried(center)) {
-        const std::vector<Halfedge> around = bow_ties_around_region();
+        const std::vector<Halfedge>& around = bow_ties_around_region();
         const std::size_t tries = std::min(around.size(), seeds_per_ball);
-        const Counts before = region_counts();
         save_region();
         bool kept = false;
         for (std::size_t t = 0; t < tries && !kept; ++t) {
           regrow_from({around[t * around.size() / tries]});
-          kept = keep_if_better(before);
+          kept = keep_if_better();
         }
         // Next to a vertex without internal bow ties (singular, border), stripes of two phases
         // may have to meet there: two seeds at once, far apart around the ball (all pairs of the
@@ -320,7 +378,7 @@ class GlobalPairing {
         if (near_singular(center))
           for (std::size_t t = 0; 2 * t < tries && !kept; ++t) {
             regrow_from({around[t * around.size() / tries], around[(2 * t + tries) * around.size() / (2 * tries)]});
-            kept = keep_if_better(before);
+            kept = keep_if_better();
           }
         tried_at_[center.idx()] = move_ + 1;  // changes from now on count as after the try
       }
@@ -351,8 +409,7 @@ class GlobalPairing {
     const std::size_t faces = mesh_.number_of_faces();
     long paired_total = 0, inner_total = 0;
     for (Face f : mesh_.faces()) paired_total += paired(f) ? 1 : 0;
-    for (Vertex v : mesh_.vertices())
-      if (may_carry_[v.idx()]) inner_total += internal_bow_tie_credit(mesh_, up_, v, corners_);
+    for (signed char credit : credit_) inner_total += credit;
     const long paired_floor = paired_total;
     long best_inner = inner_total, best_paired = paired_total;
     std::vector<std::pair<Face, Halfedge>> undo;  // changes since the best pairing, in order
@@ -380,22 +437,19 @@ class GlobalPairing {
           run.push_back(next);
         }
         for (Halfedge h : run) add_to_region(mesh_.face(h));
-        const Counts before = region_counts();
         save_region();
         for (Halfedge h : run) pair(mesh_.opposite(h));
         ++stats_.tried_moves;
-        consider(before, temperature, rng, unit, paired_total, inner_total, paired_floor, best_inner, best_paired,
-                 undo);
+        consider(temperature, rng, unit, paired_total, inner_total, paired_floor, best_inner, best_paired, undo);
         clear_region();
         continue;
       }
       ball_around(center, 1 + int(rng() % annealing_max_radius));
-      const std::vector<Halfedge> around = bow_ties_around_region();
+      const std::vector<Halfedge>& around = bow_ties_around_region();
       if (around.empty()) {
         clear_region();
         continue;
       }
-      const Counts before = region_counts();
       save_region();
       const Halfedge first = around[rng() % around.size()];
       if (rng() % 2 == 0)
@@ -403,24 +457,26 @@ class GlobalPairing {
       else
         regrow_from({first, around[rng() % around.size()]});
       ++stats_.tried_moves;
-      consider(before, temperature, rng, unit, paired_total, inner_total, paired_floor, best_inner, best_paired, undo);
+      consider(temperature, rng, unit, paired_total, inner_total, paired_floor, best_inner, best_paired, undo);
       clear_region();
     }
     for (auto it = undo.rbegin(); it != undo.rend(); ++it) up_[it->first.idx()] = it->second;
     ++move_;
     for (const auto& [f, h] : undo) changed_at_[f.idx()] = move_;
+    count_all_credits();
   }
 
   // The annealing's acceptance of the region's new pairing (else `saved_` is put back).
   template <class Rng, class Unit>
-  void consider(const Counts& before, double temperature, Rng& rng, Unit& unit, long& paired_total, long& inner_total,
-                long paired_floor, long& best_inner, long& best_paired, std::vector<std::pair<Face, Halfedge>>& undo) {
-    const Counts after = region_counts();
-    const long delta = after.internally_paired - before.internally_paired;
-    const long paired_after = paired_total + after.paired - before.paired;
+  void consider(double temperature, Rng& rng, Unit& unit, long& paired_total, long& inner_total, long paired_floor,
+                long& best_inner, long& best_paired, std::vector<std::pair<Face, Halfedge>>& undo) {
+    const Change change = region_change();
+    const long delta = change.internally_paired;
+    const long paired_after = paired_total + change.paired;
     // Equal moves are taken too: a seam then drifts until it meets another and both cancel.
     if (paired_after >= paired_floor &&
         (delta >= 0 || unit(rng) < std::exp(double(delta) / std::max(temperature, 1e-9)))) {
+      keep_recounted_credits();
       ++move_;
       for (std::size_t i = 0; i < region_.size(); ++i) {
         const Face f = region_[i];
@@ -429,7 +485,7 @@ class GlobalPairing {
         changed_at_[f.idx()] = move_;
       }
       paired_total = paired_after;
-      inner_total += after.internally_paired - before.internally_paired;
+      inner_total += delta;
       if (inner_total > best_inner || (inner_total == best_inner && paired_total > best_paired)) {
         best_inner = inner_total;
         best_paired = paired_total;
@@ -448,10 +504,9 @@ class GlobalPairing {
       const Halfedge h = up_[f.idx()];
       if (h == Halfedge() || mesh_.face(h) != f || !(lost(f) || lost(partner(f)))) continue;
       add_to_region(f);
-      const Counts before = region_counts();
       save_region();
       pair(mesh_.opposite(h));
-      keep_if_better(before);
+      keep_if_better();
       clear_region();
     }
   }
@@ -510,12 +565,11 @@ class GlobalPairing {
         for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_))
           if (neighbour(k) != Face() && !paired(neighbour(k))) add_to_region(neighbour(k));
       }
-      const std::vector<Halfedge> around = bow_ties_around_region();
+      const std::vector<Halfedge>& around = bow_ties_around_region();
       std::vector<int> neighbours;
       for (Halfedge h : around) neighbours.push_back(domain_[mesh_.face(h).idx()]);
       std::sort(neighbours.begin(), neighbours.end());
       neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-      const Counts before = region_counts();
       save_region();
       for (int d : neighbours) {
         if (d < 0 || std::size_t(d) == r || changed[d]) continue;
@@ -523,7 +577,7 @@ class GlobalPairing {
         for (Halfedge h : around)
           if (domain_[mesh_.face(h).idx()] == d) from.push_back(h);
         regrow_from(from.begin(), from.end());
-        if (keep_if_better(before)) {
+        if (keep_if_better()) {
           changed[r] = changed[d] = 1;
           break;
         }
@@ -538,8 +592,13 @@ class GlobalPairing {
   std::vector<char> is_quad_, in_region_, may_carry_;
   std::vector<int> domain_;  // per face, as phase_domains() last labelled them
   std::vector<Face> region_, ring_, next_ring_;
-  std::vector<Halfedge> saved_, corners_, turned_;
-  std::vector<std::size_t> changed_at_, tried_at_;  // move counter when a face changed / a ball was tried
+  std::vector<Halfedge> saved_, turned_, around_, stripe_;
+  std::deque<Halfedge> seeds_;
+  std::vector<Halfedge> corners_of_;                       // four per vertex that may carry, in incoming_ccw's order
+  std::vector<std::size_t> first_corner_;                  // per vertex, its first in corners_of_
+  std::vector<signed char> credit_;                        // per vertex, internal_bow_tie_credit of the current pairing
+  std::vector<std::pair<Vertex, signed char>> recounted_;  // credits a move changed, until it is kept
+  std::vector<std::size_t> changed_at_, tried_at_;         // move counter when a face changed / a ball was tried
   std::size_t move_ = 0;
   std::vector<unsigned> vertex_stamp_, edge_stamp_;
   unsigned stamp_ = 0;
@@ -551,28 +610,7 @@ int internal_bow_tie_credit(const Mesh& mesh, const BowTieUp& up, Vertex v, std:
   // The same tests as find_internal_bow_tie_sites, at one vertex.
   incoming_ccw(mesh, v, corners);
   if (corners.size() != 4 || mesh.is_border(v)) return 0;  // interior, valence 4
-  Halfedge move[4];
-  for (int i = 0; i < 4; ++i) {
-    move[i] = corner_move(mesh, up, mesh.face(corners[i]), v);
-    if (move[i] == Halfedge()) return 0;
-  }
-  for (int i = 0; i < 2; ++i) {
-    const int a = i, b = i + 1, c = (i + 2) % 4, d = (i + 3) % 4;
-    if (move[a] != move[b] || move[c] != move[d] || move[a] == move[c]) continue;
-    if (on_shared_edge(mesh, up, move[a]) || on_shared_edge(mesh, up, move[c])) continue;
-    const Vertex u1 = mesh.source(corners[b]), u2 = mesh.source(corners[d]);
-    if (u1 == u2) continue;
-    if (corner_move(mesh, up, mesh.face(corners[b]), u1) == corner_move(mesh, up, mesh.face(corners[c]), u1) ||
-        corner_move(mesh, up, mesh.face(corners[d]), u2) == corner_move(mesh, up, mesh.face(corners[a]), u2))
-      continue;
-    int below = 0;
-    for (int k = 0; k < 4 && below < 2; ++k) {
-      const Face f = mesh.face(corners[k]);
-      if (upper_opposite_corner(mesh, f, up[f.idx()]) == v) ++below;
-    }
-    return below;
-  }
-  return 0;
+  return credit_from_corners(mesh, up, v, corners.data());
 }
 
 GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals,

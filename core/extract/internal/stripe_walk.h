@@ -7,6 +7,7 @@
 #include "core/mesh/mesh_types.h"
 
 #include <deque>
+#include <utility>
 #include <vector>
 
 namespace auxmesh::internal {
@@ -39,10 +40,10 @@ inline Halfedge stripe_right(const Mesh& mesh, Halfedge h) {
 // FINDBOWTIES: grows the stripe through each seed up and down until it closes or stops, then the
 // stripes beside each of its bow ties, breadth first (a queue instead of recursion, so deep
 // meshes cannot overflow the stack). `can_pair(h)` says whether the bow tie h may be added,
-// `pair(h)` adds it; `seeds` is consumed.
+// `pair(h)` adds it; `seeds` is consumed. `stripe` is scratch space (reused on hot paths).
 template <class CanPair, class Pair>
-void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair) {
-  std::vector<Halfedge> stripe;
+void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair,
+                  std::vector<Halfedge>& stripe) {
   while (!seeds.empty()) {
     const Halfedge s = seeds.front();
     seeds.pop_front();
@@ -64,6 +65,11 @@ void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_p
       if (can_pair(right)) seeds.push_back(right);
     }
   }
+}
+template <class CanPair, class Pair>
+void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair) {
+  std::vector<Halfedge> stripe;
+  grow_stripes(mesh, seeds, std::forward<CanPair>(can_pair), std::forward<Pair>(pair), stripe);
 }
 
 }  // namespace auxmesh::internal
