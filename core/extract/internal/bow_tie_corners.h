@@ -15,8 +15,10 @@ using BowTieUp = std::vector<Halfedge>;
 // The halfedge out of v along which the corner of face f at v moves (ends of the shared edge
 // move along it, ends of the opposite edge along that), or a null halfedge when f is unpaired.
 // Inline (with on_shared_edge and incoming_ccw): the inner loops of the search, the global
-// pairing and the bow tie mesh call them per corner.
-inline Halfedge corner_move(const Mesh& mesh, const BowTieUp& up, Face f, Vertex v) {
+// pairing and the bow tie mesh call them per corner. `M` is the Mesh or a copy of its
+// connectivity with the same accessors (the global pairing's flat arrays).
+template <class M>
+inline Halfedge corner_move(const M& mesh, const BowTieUp& up, Face f, Vertex v) {
   const Halfedge h = up[f.idx()];
   if (h == Halfedge()) return Halfedge();
   const Halfedge shared = mesh.face(h) == f ? h : mesh.opposite(h);
@@ -29,7 +31,8 @@ inline Halfedge corner_move(const Mesh& mesh, const BowTieUp& up, Face f, Vertex
 }
 
 // True when halfedge h lies on the shared edge of a bow tie.
-inline bool on_shared_edge(const Mesh& mesh, const BowTieUp& up, Halfedge h) {
+template <class M>
+inline bool on_shared_edge(const M& mesh, const BowTieUp& up, Halfedge h) {
   if (mesh.is_border(h)) h = mesh.opposite(h);
   const Halfedge u = up[mesh.face(h).idx()];
   return u != Halfedge() && mesh.edge(u) == mesh.edge(h);

@@ -20,6 +20,7 @@
 // change nothing in the counts (a seam moved sideways) and, early on, some worse ones.
 #include "core/extract/internal/global_pairing.h"
 
+#include "core/extract/internal/flat_connectivity.h"
 #include "core/extract/internal/stripe_walk.h"
 
 #include <algorithm>
@@ -39,7 +40,8 @@ constexpr int annealing_max_radius = 4;              // annealing balls have a r
 constexpr double annealing_start_temperature = 1.5;  // in quads: a loss of 1 is taken with p = 0.51 at first
 
 // Which corner of face f (paired, with canonical halfedge h) is its upper opposite-edge corner.
-Vertex upper_opposite_corner(const Mesh& mesh, Face f, Halfedge h) {
+template <class M>
+Vertex upper_opposite_corner(const M& mesh, Face f, Halfedge h) {
   if (mesh.face(h) == f) return mesh.target(mesh.next(h));
   return mesh.source(mesh.prev(mesh.opposite(h)));
 }
@@ -57,7 +59,8 @@ bool improves(const Change& change) {
 
 // internal_bow_tie_credit at an interior vertex v of valence 4, from its four incoming halfedges
 // in incoming_ccw's order.
-int credit_from_corners(const Mesh& mesh, const BowTieUp& up, Vertex v, const Halfedge* corners) {
+template <class M>
+int credit_from_corners(const M& mesh, const BowTieUp& up, Vertex v, const Halfedge* corners) {
   Halfedge move[4];
   for (int i = 0; i < 4; ++i) {
     move[i] = corner_move(mesh, up, mesh.face(corners[i]), v);
@@ -85,7 +88,8 @@ int credit_from_corners(const Mesh& mesh, const BowTieUp& up, Vertex v, const Ha
 class GlobalPairing {
  public:
   GlobalPairing(const Mesh& mesh, BowTieUp& up)
-      : mesh_(mesh),
+      : surface_(mesh),
+        mesh_(mesh),
         up_(up),
         is_quad_(mesh.number_of_faces(), 0),
         in_region_(mesh.number_of_faces(), 0),
@@ -148,8 +152,8 @@ class GlobalPairing {
   const Halfedge* corners_at(Vertex v) const { return &corners_of_[first_corner_[v.idx()]]; }
   int fresh_credit(Vertex v) const { return credit_from_corners(mesh_, up_, v, corners_at(v)); }
   void count_all_credits() {
-    credit_.assign(mesh_.number_of_vertices(), 0);
-    for (Vertex v : mesh_.vertices())
+    credit_.assign(surface_.number_of_vertices(), 0);
+    for (Vertex v : surface_.vertices())
       if (may_carry_[v.idx()]) credit_[v.idx()] = static_cast<signed char>(fresh_credit(v));
   }
   // Grows the stripes of `seeds_` (consumed) into the region.
@@ -181,7 +185,8 @@ class GlobalPairing {
       const Face f = region_[i];
       if (up_[f.idx()] == saved_[i]) continue;
       change.paired += long(paired(f)) - long(saved_[i] != Halfedge());
-      for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
+      for (Halfedge k : mesh_.halfedges_around_face(f)) {
+        const Vertex v = mesh_.target(k);
         if (vertex_stamp_[v.idx()] == stamp_) continue;
         vertex_stamp_[v.idx()] = stamp_;
         if (!may_carry_[v.idx()]) continue;
@@ -217,7 +222,7 @@ class GlobalPairing {
 
   void fuse(const BowTieUp& proposal) {
     std::vector<Face> stack, done;
-    for (Face seed : mesh_.faces()) {
+    for (Face seed : surface_.faces()) {
       if (up_[seed.idx()] == proposal[seed.idx()] || in_region_[seed.idx()]) continue;
       in_region_[seed.idx()] = 1;
       stack.assign(1, seed);
@@ -225,7 +230,7 @@ class GlobalPairing {
         const Face f = stack.back();
         stack.pop_back();
         region_.push_back(f);
-        for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
+        for (Halfedge k : mesh_.halfedges_around_face(f)) {
           const Face n = neighbour(k);
           if (n == Face() || in_region_[n.idx()] || up_[n.idx()] == proposal[n.idx()]) continue;
           in_region_[n.idx()] = 1;
@@ -235,7 +240,7 @@ class GlobalPairing {
       // Both pairings' partners of a differing quad differ too, and are its edge neighbours. A
       // part of more than half the quads is nearly the whole other restart, which lost to this
       // one: not worth counting.
-      if (2 * region_.size() <= mesh_.number_of_faces()) {
+      if (2 * region_.size() <= surface_.number_of_faces()) {
         save_region();
         for (Face f : region_) up_[f.idx()] = proposal[f.idx()];
         keep_if_better();
@@ -253,7 +258,7 @@ class GlobalPairing {
     around.clear();
     ++stamp_;
     for (Face f : region_)
-      for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
+      for (Halfedge k : mesh_.halfedges_around_face(f)) {
         const Face n = neighbour(k);
         if (n == Face() || in_region_[n.idx()] || !paired(n)) continue;
         const Halfedge h = up_[n.idx()];
@@ -283,7 +288,7 @@ class GlobalPairing {
     for (Face q : region_) {
       if (paired(q)) continue;
       Halfedge chosen;
-      for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(q), mesh_)) {
+      for (Halfedge k : mesh_.halfedges_around_face(q)) {
         const Face n = neighbour(k);
         const Halfedge far_side = mesh_.next(mesh_.next(k));
         if (n != Face() && paired(n) && can_pair_in_region(far_side)) {
@@ -291,7 +296,7 @@ class GlobalPairing {
           break;
         }
       }
-      for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(q), mesh_))
+      for (Halfedge k : mesh_.halfedges_around_face(q))
         if (chosen == Halfedge() && can_pair_in_region(k)) chosen = k;
       if (chosen == Halfedge()) continue;
       seeds_.assign(1, chosen);
@@ -321,8 +326,8 @@ class GlobalPairing {
 
   // Whether a corner of f cannot carry an internal bow tie.
   bool near_singular(Face f) const {
-    for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_))
-      if (!may_carry_[v.idx()]) return true;
+    for (Halfedge k : mesh_.halfedges_around_face(f))
+      if (!may_carry_[mesh_.target(k).idx()]) return true;
     return false;
   }
 
@@ -333,7 +338,7 @@ class GlobalPairing {
     for (int step = 0; step < radius; ++step) {
       next_ring_.clear();
       for (Face f : ring_)
-        for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
+        for (Halfedge k : mesh_.halfedges_around_face(f)) {
           const Face n = neighbour(k);
           if (n == Face() || in_region_[n.idx()] || !is_quad_[n.idx()]) continue;
           const std::size_t size = region_.size();
@@ -348,7 +353,7 @@ class GlobalPairing {
   bool changed_since_tried(Face center) const {
     for (Face f : region_) {
       if (changed_at_[f.idx()] >= tried_at_[center.idx()]) return true;
-      for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_)) {
+      for (Halfedge k : mesh_.halfedges_around_face(f)) {
         const Face n = neighbour(k);
         if (n != Face() && changed_at_[n.idx()] >= tried_at_[center.idx()]) return true;
       }
@@ -360,7 +365,7 @@ class GlobalPairing {
   // growing from all sides at once would meet out of phase again); balls already tried are tried
   // again only after something near them changed.
   void ball_moves() {
-    for (Face center : mesh_.faces()) {
+    for (Face center : surface_.faces()) {
       if (!lost(center)) continue;
       ball_around(center);
       if (tried_at_[center.idx()] == 0 || changed_since_tried(center)) {
@@ -406,9 +411,9 @@ class GlobalPairing {
   void anneal(std::size_t moves, std::uint64_t seed) {
     if (moves == 0) return;
     std::mt19937_64 rng(seed);
-    const std::size_t faces = mesh_.number_of_faces();
+    const std::size_t faces = surface_.number_of_faces();
     long paired_total = 0, inner_total = 0;
-    for (Face f : mesh_.faces()) paired_total += paired(f) ? 1 : 0;
+    for (Face f : surface_.faces()) paired_total += paired(f) ? 1 : 0;
     for (signed char credit : credit_) inner_total += credit;
     const long paired_floor = paired_total;
     long best_inner = inner_total, best_paired = paired_total;
@@ -500,7 +505,7 @@ class GlobalPairing {
   // A bow tie credits the quads below an internal bow tie along its orientation; where stripes
   // were grown from different seeds, turning one bow tie around can credit a quad more.
   void orientation_moves() {
-    for (Face f : mesh_.faces()) {
+    for (Face f : surface_.faces()) {
       const Halfedge h = up_[f.idx()];
       if (h == Halfedge() || mesh_.face(h) != f || !(lost(f) || lost(partner(f)))) continue;
       add_to_region(f);
@@ -524,7 +529,7 @@ class GlobalPairing {
     std::vector<std::vector<Face>> domains;
     std::fill(domain_.begin(), domain_.end(), -1);
     std::vector<Face> stack;
-    for (Face f : mesh_.faces()) {
+    for (Face f : surface_.faces()) {
       if (!paired(f) || domain_[f.idx()] >= 0) continue;
       const int id = int(domains.size());
       domains.emplace_back();
@@ -562,7 +567,7 @@ class GlobalPairing {
       if (changed[r]) continue;
       for (Face f : domains[r]) {
         add_to_region(f);
-        for (Halfedge k : CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_))
+        for (Halfedge k : mesh_.halfedges_around_face(f))
           if (neighbour(k) != Face() && !paired(neighbour(k))) add_to_region(neighbour(k));
       }
       const std::vector<Halfedge>& around = bow_ties_around_region();
@@ -586,7 +591,8 @@ class GlobalPairing {
     }
   }
 
-  const Mesh& mesh_;
+  const Mesh& surface_;
+  const FlatConnectivity mesh_;  // the walks' connectivity
   BowTieUp& up_;
   GlobalPairingStats stats_;
   std::vector<char> is_quad_, in_region_, may_carry_;

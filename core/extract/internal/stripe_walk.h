@@ -12,26 +12,32 @@
 
 namespace auxmesh::internal {
 
+// Each takes the Mesh or a copy of its connectivity with the same accessors (`M`).
+
 // The shared halfedge of the next bow tie up the stripe, or a null halfedge at a border.
-inline Halfedge step_up(const Mesh& mesh, Halfedge h) {
+template <class M>
+inline Halfedge step_up(const M& mesh, Halfedge h) {
   const Halfedge side = mesh.opposite(mesh.next(h));
   return mesh.is_border(side) ? Halfedge() : mesh.next(side);
 }
 
 // The shared halfedge of the next bow tie down the stripe, or a null halfedge at a border.
-inline Halfedge step_down(const Mesh& mesh, Halfedge h) {
+template <class M>
+inline Halfedge step_down(const M& mesh, Halfedge h) {
   const Halfedge side = mesh.opposite(mesh.prev(h));
   return mesh.is_border(side) ? Halfedge() : mesh.prev(side);
 }
 
 // GETOPPOSITESIDENEIGHBOR for the neighbouring stripes: the bow tie whose face shares the
 // opposite edge of q (left) or of r = face(opposite(h)) (right), oriented like h.
-inline Halfedge stripe_left(const Mesh& mesh, Halfedge h) {
+template <class M>
+inline Halfedge stripe_left(const M& mesh, Halfedge h) {
   const Halfedge across = mesh.opposite(mesh.next(mesh.next(h)));
   if (mesh.is_border(across)) return Halfedge();
   return mesh.opposite(mesh.next(mesh.next(across)));
 }
-inline Halfedge stripe_right(const Mesh& mesh, Halfedge h) {
+template <class M>
+inline Halfedge stripe_right(const M& mesh, Halfedge h) {
   const Halfedge across = mesh.opposite(mesh.next(mesh.next(mesh.opposite(h))));
   if (mesh.is_border(across)) return Halfedge();
   return mesh.next(mesh.next(across));
@@ -41,8 +47,8 @@ inline Halfedge stripe_right(const Mesh& mesh, Halfedge h) {
 // stripes beside each of its bow ties, breadth first (a queue instead of recursion, so deep
 // meshes cannot overflow the stack). `can_pair(h)` says whether the bow tie h may be added,
 // `pair(h)` adds it; `seeds` is consumed. `stripe` is scratch space (reused on hot paths).
-template <class CanPair, class Pair>
-void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair,
+template <class M, class CanPair, class Pair>
+void grow_stripes(const M& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair,
                   std::vector<Halfedge>& stripe) {
   while (!seeds.empty()) {
     const Halfedge s = seeds.front();
