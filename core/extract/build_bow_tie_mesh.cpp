@@ -38,6 +38,7 @@ class BowTieMeshBuilder {
  public:
   BowTieMeshBuilder(const Mesh& quads, const Pairing& pairing, const MergeOptions& options)
       : in_(quads),
+        pairing_(pairing),
         options_(options),
         up_(quads.number_of_faces()),
         vertex_key_base_(static_cast<Key>(quads.num_halfedges())) {
@@ -83,6 +84,7 @@ class BowTieMeshBuilder {
         // Unpaired: its corners stay; a side along which the neighbour's corners move gets
         // those two points too (the edge gap between them would have no area).
         std::vector<Key> keys;
+        keys.reserve(2 * in_.degree(q));  // at most: each side may add two points
         for (Halfedge k : CGAL::halfedges_around_face(in_.halfedge(q), in_)) {
           keys.push_back(vertex_key(in_.source(k)));
           const Halfedge o = in_.opposite(k);
@@ -97,6 +99,7 @@ class BowTieMeshBuilder {
       if (in_.face(h) != q) continue;  // each bow tie once, from its first face
       const Face r = in_.face(in_.opposite(h));
       std::vector<Key> keys;
+      keys.reserve(6);
       Halfedge k = h;
       for (int i = 0; i < 4; ++i, k = in_.next(k)) keys.push_back(corner_key(q, in_.target(k)));
       k = in_.next(in_.opposite(h));
@@ -135,9 +138,10 @@ class BowTieMeshBuilder {
     std::vector<Halfedge> corners;
     for (Vertex v : in_.vertices()) {
       if (in_.is_isolated(v)) continue;
-      std::vector<Key> keys;
-      if (in_.is_border(v)) keys.push_back(vertex_key(v));
       internal::incoming_ccw(in_, v, corners);
+      std::vector<Key> keys;
+      keys.reserve(corners.size() + 1);
+      if (in_.is_border(v)) keys.push_back(vertex_key(v));
       for (Halfedge h : corners) keys.push_back(corner_key(in_.face(h), v));
       remove_repeats(keys);
       internal::add_vertex_gap(
@@ -159,7 +163,7 @@ class BowTieMeshBuilder {
   }
 
   void form_internal_bow_ties() {
-    for (const auto& site : internal::find_internal_bow_tie_sites(in_, up_))
+    for (const auto& site : pairing_.internal_bow_tie_sites())
       internal::merge_gaps(polygons_, edge_gap_[site.edges[0].idx()], edge_gap_[site.edges[1].idx()],
                            FaceKind::internal_bow_tie);
   }
@@ -209,6 +213,7 @@ class BowTieMeshBuilder {
   }
 
   const Mesh& in_;
+  const Pairing& pairing_;
   MergeOptions options_;
   BowTieUp up_;
   const Key vertex_key_base_;  // keys below: moved along that halfedge; from here: a vertex

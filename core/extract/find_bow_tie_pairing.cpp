@@ -239,6 +239,7 @@ Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options) {
     for (Face f : site.below)
       if (f != Face()) pairing.internally_paired_[f.idx()] = 1;
   pairing.up_ = std::move(best_up);
+  pairing.internal_bow_tie_sites_ = std::move(best_sites);
   return pairing;
 }
 

@@ -3,6 +3,7 @@
 // (docs/method.md).
 #pragma once
 
+#include "core/extract/internal/bow_tie_corners.h"
 #include "core/mesh/mesh_types.h"
 
 #include <cstddef>
@@ -70,6 +71,9 @@ class Pairing {
   int bow_tie(Face f) const { return bow_tie_[f.idx()]; }
   /// Whether f is just below an internal bow tie.
   bool internally_paired(Face f) const { return internally_paired_[f.idx()] != 0; }
+  /// Where the internal bow ties form, as internal::find_internal_bow_tie_sites finds them on
+  /// this pairing (kept from the search, so that the bow tie mesh need not look again).
+  const std::vector<internal::InternalBowTieSite>& internal_bow_tie_sites() const { return internal_bow_tie_sites_; }
 
  private:
   friend Pairing find_bow_tie_pairing(const Mesh&, const PairingOptions&);
@@ -80,6 +84,7 @@ class Pairing {
   std::vector<int> bow_tie_;  // per face index, as the maps of find_bow_tie_pairing(Mesh&, ...)
   std::vector<Halfedge> up_;
   std::vector<char> internally_paired_;
+  std::vector<internal::InternalBowTieSite> internal_bow_tie_sites_;
 };
 
 // Declared after Pairing: clang refuses a deleted definition with an incomplete result type.

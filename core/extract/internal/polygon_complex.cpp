@@ -16,9 +16,16 @@ void remove_repeats(std::vector<Key>& keys) {
   while (keys.size() > 1 && keys.front() == keys.back()) keys.pop_back();
 }
 
-bool has_repeated_key(std::vector<Key> keys) {
-  std::sort(keys.begin(), keys.end());
-  return std::adjacent_find(keys.begin(), keys.end()) != keys.end();
+bool has_repeated_key(const std::vector<Key>& keys) {
+  if (keys.size() <= 16) {  // the polygons of bow tie meshes, nearly all: no sorted copy
+    for (std::size_t i = 1; i < keys.size(); ++i)
+      if (std::find(keys.begin(), keys.begin() + std::ptrdiff_t(i), keys[i]) != keys.begin() + std::ptrdiff_t(i))
+        return true;
+    return false;
+  }
+  std::vector<Key> sorted = keys;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
 bool merge_across_edge(const std::vector<Key>& p, const std::vector<Key>& q, std::vector<Key>& out) {
@@ -31,6 +38,7 @@ bool merge_across_edge(const std::vector<Key>& p, const std::vector<Key>& q, std
     for (std::size_t j = 0; j < m; ++j) {
       if (q[j] != b || q[(j + 1) % m] != a) continue;
       out.clear();
+      out.reserve(n + m - 2);
       for (std::size_t k = 1; k <= n; ++k) out.push_back(p[(i + k) % n]);  // b ... a
       for (std::size_t k = 2; k < m; ++k) out.push_back(q[(j + k) % m]);   // after a ... before b
       return true;

@@ -24,7 +24,7 @@ struct KeyPolygon {
 // Removes cyclically repeated neighbours (a, a) so that identified corners count once.
 void remove_repeats(std::vector<Key>& keys);
 
-bool has_repeated_key(std::vector<Key> keys);
+bool has_repeated_key(const std::vector<Key>& keys);
 
 // Union of two polygons sharing exactly one edge (a->b in p, b->a in q) and no other corner.
 bool merge_across_edge(const std::vector<Key>& p, const std::vector<Key>& q, std::vector<Key>& out);
