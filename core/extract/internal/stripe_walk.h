@@ -7,30 +7,37 @@
 #include "core/mesh/mesh_types.h"
 
 #include <deque>
+#include <utility>
 #include <vector>
 
 namespace auxmesh::internal {
 
+// Each takes the Mesh or a copy of its connectivity with the same accessors (`M`).
+
 // The shared halfedge of the next bow tie up the stripe, or a null halfedge at a border.
-inline Halfedge step_up(const Mesh& mesh, Halfedge h) {
+template <class M>
+inline Halfedge step_up(const M& mesh, Halfedge h) {
   const Halfedge side = mesh.opposite(mesh.next(h));
   return mesh.is_border(side) ? Halfedge() : mesh.next(side);
 }
 
 // The shared halfedge of the next bow tie down the stripe, or a null halfedge at a border.
-inline Halfedge step_down(const Mesh& mesh, Halfedge h) {
+template <class M>
+inline Halfedge step_down(const M& mesh, Halfedge h) {
   const Halfedge side = mesh.opposite(mesh.prev(h));
   return mesh.is_border(side) ? Halfedge() : mesh.prev(side);
 }
 
 // GETOPPOSITESIDENEIGHBOR for the neighbouring stripes: the bow tie whose face shares the
 // opposite edge of q (left) or of r = face(opposite(h)) (right), oriented like h.
-inline Halfedge stripe_left(const Mesh& mesh, Halfedge h) {
+template <class M>
+inline Halfedge stripe_left(const M& mesh, Halfedge h) {
   const Halfedge across = mesh.opposite(mesh.next(mesh.next(h)));
   if (mesh.is_border(across)) return Halfedge();
   return mesh.opposite(mesh.next(mesh.next(across)));
 }
-inline Halfedge stripe_right(const Mesh& mesh, Halfedge h) {
+template <class M>
+inline Halfedge stripe_right(const M& mesh, Halfedge h) {
   const Halfedge across = mesh.opposite(mesh.next(mesh.next(mesh.opposite(h))));
   if (mesh.is_border(across)) return Halfedge();
   return mesh.next(mesh.next(across));
@@ -39,10 +46,10 @@ inline Halfedge stripe_right(const Mesh& mesh, Halfedge h) {
 // FINDBOWTIES: grows the stripe through each seed up and down until it closes or stops, then the
 // stripes beside each of its bow ties, breadth first (a queue instead of recursion, so deep
 // meshes cannot overflow the stack). `can_pair(h)` says whether the bow tie h may be added,
-// `pair(h)` adds it; `seeds` is consumed.
-template <class CanPair, class Pair>
-void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair) {
-  std::vector<Halfedge> stripe;
+// `pair(h)` adds it; `seeds` is consumed. `stripe` is scratch space (reused on hot paths).
+template <class M, class CanPair, class Pair>
+void grow_stripes(const M& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair,
+                  std::vector<Halfedge>& stripe) {
   while (!seeds.empty()) {
     const Halfedge s = seeds.front();
     seeds.pop_front();
@@ -64,6 +71,11 @@ void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_p
       if (can_pair(right)) seeds.push_back(right);
     }
   }
+}
+template <class CanPair, class Pair>
+void grow_stripes(const Mesh& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair) {
+  std::vector<Halfedge> stripe;
+  grow_stripes(mesh, seeds, std::forward<CanPair>(can_pair), std::forward<Pair>(pair), stripe);
 }
 
 }  // namespace auxmesh::internal
