@@ -193,6 +193,9 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
       .add_option("--opposite-attraction", options.merge.opposite_attraction,
                   "fraction of the opposite edges their ends move towards each other, in (0, 1/2)")
       ->capture_default_str();
+  command.add_flag_function(
+      "--fixed-attractions", [&options](std::int64_t) { options.merge.adjust_corners = false; },
+      "keep every corner where the attractions put it, even where the bow tie mesh folds");
 }
 
 void check_output_path(const std::filesystem::path& input, const std::filesystem::path& output,
@@ -224,8 +227,11 @@ nlohmann::json extraction_report(const ExtractResult& r) {
           {"bow_ties", r.bow_tie_faces},
           {"internal_bow_ties", r.internal_bow_tie_faces},
           {"gap_faces", r.gap_faces},
+          {"adjusted_corners", r.corners.adjusted_corners},
           {"folded_vertices", geometry.folded_vertices.size()},
+          {"overlapping_faces", geometry.overlapping_faces.size()},
           {"closed_corners", geometry.closed_corners.size()},
+          {"flat_corners", geometry.flat_corners.size()},
           {"restarts", r.pairing.restarts},
           {"seed", r.pairing.seed},
           {"seconds", r.seconds}};
@@ -252,6 +258,8 @@ void print_extraction_table(std::ostream& out, const std::string& name, const Ex
       << "  bow ties                 " << r.bow_tie_faces << "\n"
       << "  internal bow ties        " << r.internal_bow_tie_faces << "\n"
       << "  gap faces                " << r.gap_faces << "\n"
+      << "  corners moved back       " << r.corners.adjusted_corners << " (geometry defects "
+      << r.corners.defects_before << " -> " << r.corners.defects_after << ")\n"
       << "  restarts                 " << r.pairing.restarts << " (kept run " << r.pairing.best_restart + 1
       << "), seed " << r.pairing.seed << "\n"
       << "  time                     " << time << " (search and bow tie mesh)\n";

@@ -10,6 +10,7 @@ namespace auxmesh {
 struct MergeOptions {
   double shared_attraction = 3.0 / 8.0;    // ends of the shared edge move this fraction of it
   double opposite_attraction = 1.0 / 8.0;  // ends of the opposite edges move this fraction of them
+  bool adjust_corners = true;  // extract_bow_ties: move corners back where these fold the mesh (adjust_bow_tie_corners)
 };
 
 /// Builds the bow tie mesh of `quads` as `pairing` pairs it.

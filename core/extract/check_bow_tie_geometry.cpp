@@ -6,6 +6,20 @@
 #include <numbers>
 
 namespace auxmesh {
+namespace {
+
+constexpr double degree = std::numbers::pi / 180;
+
+bool closed(double angle, const BowTieGeometryOptions& options) {
+  const double min = options.min_corner_deg * degree;
+  return angle < min || angle > 2 * std::numbers::pi - min;
+}
+
+bool flat(double angle, const BowTieGeometryOptions& options) {
+  return std::abs(angle - std::numbers::pi) < options.flat_band_deg * degree;
+}
+
+}  // namespace
 
 Vector mean_normal(const Mesh& mesh, Vertex v) {
   Vector n(0, 0, 0);
@@ -27,6 +41,22 @@ double corner_angle(const Mesh& mesh, Halfedge h, const Vector& normal) {
   return angle < 0 ? angle + 2 * std::numbers::pi : angle;
 }
 
+double face_corner_angle(const Mesh& mesh, Halfedge h) {
+  return corner_angle(mesh, h, vector_area(mesh, mesh.face(h)));
+}
+
+bool face_winds_once(const Mesh& mesh, Face f) {
+  const Vector normal = vector_area(mesh, f);
+  double sum = 0;
+  std::size_t corners = 0;
+  for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+    sum += corner_angle(mesh, h, normal);
+    ++corners;
+  }
+  // Each extra turn adds 2 pi; within 1e-6 of a turn is rounding.
+  return std::abs(sum - (double(corners) - 2) * std::numbers::pi) < 1e-6 * double(corners);
+}
+
 bool fan_winds_once(const Mesh& mesh, Vertex v) {
   const Vector normal = mean_normal(mesh, v);
   double turn = 0;
@@ -41,20 +71,38 @@ bool fan_winds_once(const Mesh& mesh, Vertex v) {
   return mesh.is_border(v) ? turns < 1 + 1e-9 : std::abs(turns - 1) < 1e-6;
 }
 
+std::size_t vertex_defects(const Mesh& mesh, Vertex v, const BowTieGeometryOptions& options) {
+  if (mesh.is_isolated(v)) return 0;
+  std::size_t defects = fan_winds_once(mesh, v) ? 0 : 1;
+  const Vector normal = mean_normal(mesh, v);
+  for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
+    if (!mesh.is_border(h) && closed(corner_angle(mesh, h, normal), options)) ++defects;
+  return defects;
+}
+
+std::size_t face_defects(const Mesh& mesh, Face f, const BowTieGeometryOptions& options) {
+  const Vector normal = vector_area(mesh, f);
+  std::size_t defects = face_winds_once(mesh, f) ? 0 : 1;
+  for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+    if (closed(corner_angle(mesh, h, normal), options)) ++defects;
+  return defects;
+}
+
 BowTieGeometryCheck check_bow_tie_geometry(const Mesh& mesh, const BowTieGeometryOptions& options) {
-  constexpr double degree = std::numbers::pi / 180;
-  const double flat = options.flat_band_deg * degree, closed = options.min_corner_deg * degree;
   BowTieGeometryCheck check;
+  for (Face f : mesh.faces())
+    if (!face_winds_once(mesh, f)) check.overlapping_faces.push_back(f);
   for (Vertex v : mesh.vertices()) {
     if (mesh.is_isolated(v)) continue;
     if (!fan_winds_once(mesh, v)) check.folded_vertices.push_back(v);
     const Vector normal = mean_normal(mesh, v);
     for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
       if (mesh.is_border(h)) continue;
-      const double angle = corner_angle(mesh, h, normal);
+      const double about_vertex = corner_angle(mesh, h, normal), in_face = face_corner_angle(mesh, h);
       // Along a straight border, corners of 180 degrees are what the border is.
-      if (!mesh.is_border(v) && std::abs(angle - std::numbers::pi) < flat) check.flat_corners.push_back(h);
-      if (angle < closed || angle > 2 * std::numbers::pi - closed) check.closed_corners.push_back(h);
+      if (!mesh.is_border(v) && (flat(about_vertex, options) || flat(in_face, options)))
+        check.flat_corners.push_back(h);
+      if (closed(about_vertex, options) || closed(in_face, options)) check.closed_corners.push_back(h);
     }
   }
   return check;
