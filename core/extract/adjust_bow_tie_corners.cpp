@@ -155,9 +155,11 @@ class CornerAdjuster {
         halve(all, v);
         continue;
       }
-      // The border stays where it is.
-      if (mesh_.is_border(v) || nudges_[v.idx()] >= options_.max_nudges) continue;
+      // A border vertex moves less: the border's shape moves with it.
+      const double nudge = mesh_.is_border(v) ? options_.border_nudge : options_.nudge;
+      if (nudge <= 0 || nudges_[v.idx()] >= options_.max_nudges) continue;
       for (Face f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
+        if (f == Face()) continue;
         Vector sum(0, 0, 0);
         std::size_t corners = 0;
         for (Vertex u : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
@@ -167,7 +169,7 @@ class CornerAdjuster {
         const Point centre = CGAL::ORIGIN + sum / double(corners);
         Move& m = moves.emplace_back();
         m.vertices.push_back(v);
-        m.points.push_back(mesh_.point(v) + options_.nudge * (centre - mesh_.point(v)));
+        m.points.push_back(mesh_.point(v) + nudge * (centre - mesh_.point(v)));
         m.scales.push_back(-1);
       }
     }

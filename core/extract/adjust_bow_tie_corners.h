@@ -11,10 +11,11 @@
 namespace auxmesh {
 
 struct CornerAdjustmentOptions {
-  double min_scale = 1.0 / 16;  // a moved corner keeps at least this share of its attraction
-  double nudge = 0.25;          // a corner that stays at an input vertex moves this share towards a face's centre
-  int max_nudges = 2;           // per corner that stays
-  int max_rounds = 8;           // passes over what is still broken
+  double min_scale = 1.0 / 16;     // a moved corner keeps at least this share of its attraction
+  double nudge = 0.25;             // a corner that stays at an input vertex moves this share towards a face's centre
+  double border_nudge = 1.0 / 16;  // the same on the border (0: the border never moves)
+  int max_nudges = 2;              // per corner that stays
+  int max_rounds = 8;              // passes over what is still broken
   // Also start moves from folded fans and closed corners about a vertex's mean normal (not only
   // from faces that overlap themselves or have a needle corner in their own plane).
   bool unfold_fans = false;
