@@ -5,6 +5,7 @@
 #include "core/extract/check_bow_tie_geometry.h"
 
 #include "core/extract/extract_bow_ties.h"
+#include "core/lattice/lattice.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/mesh_measures.h"
 #include "core/mesh/models.h"
@@ -231,6 +232,26 @@ TEST_P(BowTieGeometryRealMesh, adjustment_keeps_topology_and_lowers_defects) {
 INSTANTIATE_TEST_SUITE_P(SharedData, BowTieGeometryRealMesh,
                          ::testing::ValuesIn(test::shared_meshes({"quad", "quad_dominant"})));
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BowTieGeometryRealMesh);
+
+// fandisk and hand needed a local wrap at 100 mm with the fixed attractions (gaps running back
+// over their own vertex at a crease); with the corners moved back, the local repairs suffice.
+class BowTieGeometryLatticeWithoutUnion : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BowTieGeometryLatticeWithoutUnion, at_100_mm) {
+  AUXMESH_SHARED_FILE_OR_SKIP(file, GetParam());
+  Mesh bow_ties = extract_bow_ties(build_checked_mesh(read_polygon_soup(file), file.string())).bow_tie_mesh;
+  scale_about_origin(bow_ties, 100 / longest_side(bow_ties));  // as `lattice --size 100` scales
+  LatticeOptions local_repairs_only;
+  local_repairs_only.allow_autorefine = false;
+  local_repairs_only.allow_local_wrap = false;
+  local_repairs_only.allow_wrap = false;
+  const LatticeResult lattice = build_lattice(bow_ties, local_repairs_only);  // throws if they do not suffice
+  EXPECT_TRUE(lattice.check.printable());
+  EXPECT_FALSE(lattice.autorefined || lattice.locally_wrapped || lattice.wrapped);
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, BowTieGeometryLatticeWithoutUnion,
+                         ::testing::Values("fandisk_quads.off", "hand_lowres_quadriflow.obj"));
 
 }  // namespace
 }  // namespace auxmesh
