@@ -45,47 +45,66 @@ double face_corner_angle(const Mesh& mesh, Halfedge h) {
   return corner_angle(mesh, h, vector_area(mesh, mesh.face(h)));
 }
 
-bool face_winds_once(const Mesh& mesh, Face f) {
+namespace {
+
+// Whether corners wind once around a face (or a vertex), and how many are closed.
+struct Winding {
+  bool winds_once = true;
+  std::size_t closed_corners = 0;
+};
+
+// One pass over a face in its own plane.
+Winding measure_face(const Mesh& mesh, Face f, const BowTieGeometryOptions& options) {
   const Vector normal = vector_area(mesh, f);
   double sum = 0;
   std::size_t corners = 0;
+  Winding m;
   for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-    sum += corner_angle(mesh, h, normal);
+    const double angle = corner_angle(mesh, h, normal);
+    sum += angle;
+    m.closed_corners += closed(angle, options) ? 1 : 0;
     ++corners;
   }
   // Each extra turn adds 2 pi; within 1e-6 of a turn is rounding.
-  return std::abs(sum - (double(corners) - 2) * std::numbers::pi) < 1e-6 * double(corners);
+  m.winds_once = std::abs(sum - (double(corners) - 2) * std::numbers::pi) < 1e-6 * double(corners);
+  return m;
 }
 
-bool fan_winds_once(const Mesh& mesh, Vertex v) {
+// One pass over a vertex's fan about its mean normal.
+Winding measure_fan(const Mesh& mesh, Vertex v, const BowTieGeometryOptions& options) {
   const Vector normal = mean_normal(mesh, v);
   double turn = 0;
+  bool turned_over = false;
+  Winding m;
   for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
     if (mesh.is_border(h)) continue;
-    if (vector_area(mesh, mesh.face(h)) * normal <= 0) return false;  // a face turned over
-    turn += corner_angle(mesh, h, normal);
+    turned_over = turned_over || vector_area(mesh, mesh.face(h)) * normal <= 0;  // a face turned over
+    const double angle = corner_angle(mesh, h, normal);
+    turn += angle;
+    m.closed_corners += closed(angle, options) ? 1 : 0;
   }
   // Interior: the corners add up to one full turn exactly when the fan winds once (each fold
   // adds a turn). Border: an open fan, less than a turn.
   const double turns = turn / (2 * std::numbers::pi);
-  return mesh.is_border(v) ? turns < 1 + 1e-9 : std::abs(turns - 1) < 1e-6;
+  m.winds_once = !turned_over && (mesh.is_border(v) ? turns < 1 + 1e-9 : std::abs(turns - 1) < 1e-6);
+  return m;
 }
+
+}  // namespace
+
+bool face_winds_once(const Mesh& mesh, Face f) { return measure_face(mesh, f, {}).winds_once; }
+
+bool fan_winds_once(const Mesh& mesh, Vertex v) { return measure_fan(mesh, v, {}).winds_once; }
 
 std::size_t vertex_defects(const Mesh& mesh, Vertex v, const BowTieGeometryOptions& options) {
   if (mesh.is_isolated(v)) return 0;
-  std::size_t defects = fan_winds_once(mesh, v) ? 0 : 1;
-  const Vector normal = mean_normal(mesh, v);
-  for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
-    if (!mesh.is_border(h) && closed(corner_angle(mesh, h, normal), options)) ++defects;
-  return defects;
+  const Winding m = measure_fan(mesh, v, options);
+  return (m.winds_once ? 0 : 1) + m.closed_corners;
 }
 
 std::size_t face_defects(const Mesh& mesh, Face f, const BowTieGeometryOptions& options) {
-  const Vector normal = vector_area(mesh, f);
-  std::size_t defects = face_winds_once(mesh, f) ? 0 : 1;
-  for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
-    if (closed(corner_angle(mesh, h, normal), options)) ++defects;
-  return defects;
+  const Winding m = measure_face(mesh, f, options);
+  return (m.winds_once ? 0 : 1) + m.closed_corners;
 }
 
 BowTieGeometryCheck check_bow_tie_geometry(const Mesh& mesh, const BowTieGeometryOptions& options) {
