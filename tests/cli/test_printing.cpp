@@ -91,6 +91,55 @@ TEST(CliPrinting, thin_strut_settings_and_slicer_settings_reach_the_report) {
   EXPECT_NE(bad.output.find("--slicer-set retract_length: expected KEY=VALUE"), std::string::npos) << bad.output;
 }
 
+// A --slicer-set key that --thin-struts (or auxmesh itself) also sets replaces it: PrusaSlicer
+// refuses a config with a key twice, and this slice fell back to the geometric estimate.
+TEST(CliPrinting, slicer_set_replaces_a_thin_strut_setting) {
+  if (!test::tool_installed("prusa-slicer")) GTEST_SKIP() << "prusa-slicer not installed";
+  ScratchFolder folder;
+  const auto torus = folder.file("torus.obj"), report = folder.file("e.json");
+  ASSERT_EQ(run_auxmesh("model torus --size 30 -o " + shell_quoted(torus)).exit_code, 0);
+  const auto run = run_auxmesh("estimate " + shell_quoted(torus) +
+                               " --thin-struts --slicer-set retract_before_travel=2 --slicer-set layer_height=0.3"
+                               " --report " +
+                               shell_quoted(report));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto j = nlohmann::json::parse(file_bytes(report));
+  ASSERT_TRUE(j.contains("slicer")) << j;
+  EXPECT_FALSE(j.contains("slicer_note")) << j["slicer_note"];
+  // The torus is 8.18 mm high: a 0.2 mm first layer, then the user's 0.3 mm layers: 1 + 27 (at
+  // estimate's own 0.2 mm it would be 41).
+  EXPECT_EQ(j["slicer"]["gcode"]["layers"].get<int>(), 28);
+}
+
+// A remeshed lattice that closes faces for collisions says so with its count and suggests another
+// cell (closed faces are plates: docs/printing.md, 2.2 "The vase's cell"); one that closes none is quiet.
+// The vase at 100 mm closes some at 28 mm cells and none at 26 mm.
+TEST(CliPrinting, lattice_hints_another_cell_when_it_closes_faces_for_collisions) {
+  ScratchFolder folder;
+  const auto lattice = folder.file("vase.stl"), report = folder.file("vase.json");
+  auto build = [&](const std::string& cell) {
+    const auto run =
+        run_auxmesh("lattice " + shell_quoted(test::model_file("vase.obj")) + " --size 100 --cell " + cell +
+                    " --single-wall -o " + shell_quoted(lattice) + " --report " + shell_quoted(report));
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    std::size_t closed = 0;
+    const auto j = nlohmann::json::parse(file_bytes(report));
+    for (const auto& repair : j["repairs"])
+      if (repair["action"] == "filled_colliding_faces") closed = repair["count"].get<std::size_t>();
+    return std::make_pair(closed, run.output);
+  };
+  const auto [closed_at_28, output_at_28] = build("28");
+  ASSERT_GT(closed_at_28, 0u) << output_at_28;
+  EXPECT_NE(output_at_28.find("hint: " + std::to_string(closed_at_28) +
+                              " faces were closed for collisions (plates, slower to print): a --cell near 28 may "
+                              "close none"),
+            std::string::npos)
+      << output_at_28;
+  const auto [closed_at_26, output_at_26] = build("26");
+  EXPECT_EQ(closed_at_26, 0u);
+  EXPECT_EQ(output_at_26.find("closed for collisions"), std::string::npos) << output_at_26;
+}
+
 // The printers' machine limits reach PrusaSlicer and the planner: lower accelerations, a longer
 // print, and the planner that times the moves with the same limits stays close to PrusaSlicer.
 TEST(CliPrinting, machine_limits_slow_the_print_as_they_say) {
