@@ -57,7 +57,7 @@ TEST(CliInfo, a_valid_mesh_that_is_not_pure_quads_is_remeshed_first_or_kept_with
 
 TEST(CliInfo, explains_why_extract_cannot_process_a_mesh_and_exits_1) {
   ScratchFolder folder;
-  // Two triangles with opposite orientations across their shared edge: not orientable as given.
+  // Faces 0 and 2 both use the edge from vertex 2 to 3 the same way: not consistently oriented.
   const auto file = folder.write("flipped.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\nf 2 3 4\n");
   const auto refused = info(file);
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
