@@ -3,7 +3,6 @@
 // (docs/method.md).
 #pragma once
 
-#include "core/extract/internal/bow_tie_corners.h"
 #include "core/mesh/mesh_types.h"
 
 #include <cstddef>
@@ -60,6 +59,15 @@ Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options = 
 
 /// The pairing a search left in a quad mesh, and its counts. Only find_bow_tie_pairing makes
 /// one, so a mesh that was never paired cannot be handed on as if it were.
+// An internal bow tie: it forms around interior vertex `center` (valence 4) from the two
+// "edge gaps" of edges `edges[0]` and `edges[1]`, where the opposite-edge corners of four bow
+// ties meet; `below` are the two quads whose upper corner (along their stripe) is `center`.
+struct InternalBowTieSite {
+  Vertex center;
+  Edge edges[2];
+  Face below[2];
+};
+
 class Pairing {
  public:
   const Mesh& quads() const { return *quads_; }
@@ -73,7 +81,7 @@ class Pairing {
   bool internally_paired(Face f) const { return internally_paired_[f.idx()] != 0; }
   /// Where the internal bow ties form, as internal::find_internal_bow_tie_sites finds them on
   /// this pairing (kept from the search, so that the bow tie mesh need not look again).
-  const std::vector<internal::InternalBowTieSite>& internal_bow_tie_sites() const { return internal_bow_tie_sites_; }
+  const std::vector<InternalBowTieSite>& internal_bow_tie_sites() const { return internal_bow_tie_sites_; }
 
  private:
   friend Pairing find_bow_tie_pairing(const Mesh&, const PairingOptions&);
@@ -84,7 +92,7 @@ class Pairing {
   std::vector<int> bow_tie_;  // per face index, as the maps of find_bow_tie_pairing(Mesh&, ...)
   std::vector<Halfedge> up_;
   std::vector<char> internally_paired_;
-  std::vector<internal::InternalBowTieSite> internal_bow_tie_sites_;
+  std::vector<InternalBowTieSite> internal_bow_tie_sites_;
 };
 
 // Declared after Pairing: clang refuses a deleted definition with an incomplete result type.

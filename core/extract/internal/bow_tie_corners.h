@@ -2,6 +2,7 @@
 // bow ties form. Shared by the pairing search (to count) and the bow tie mesh (to build).
 #pragma once
 
+#include "core/extract/find_bow_tie_pairing.h"
 #include "core/mesh/mesh_types.h"
 
 #include <vector>
@@ -55,14 +56,7 @@ inline void incoming_ccw(const Mesh& mesh, Vertex v, std::vector<Halfedge>& resu
   } while (h != start);
 }
 
-// An internal bow tie: it forms around interior vertex `center` (valence 4) from the two
-// "edge gaps" of edges `edges[0]` and `edges[1]`, where the opposite-edge corners of four bow
-// ties meet; `below` are the two quads whose upper corner (along their stripe) is `center`.
-struct InternalBowTieSite {
-  Vertex center;
-  Edge edges[2];
-  Face below[2];
-};
+using auxmesh::InternalBowTieSite;  // declared with Pairing, which keeps them
 
 std::vector<InternalBowTieSite> find_internal_bow_tie_sites(const Mesh& mesh, const BowTieUp& up);
 
