@@ -36,6 +36,7 @@ std::string with_flags(const std::string& library_message) {
       {"height_mm", "--height"},
       {"layer_height", "--layer-height"},
       {"material", "--material"},
+      {"lattice_flow", "--lattice-flow"},
       {"method", "--pairing"},
       {"modulus_mpa", "--modulus"},
       {"opposite_attraction", "--opposite-attraction"},

@@ -40,6 +40,8 @@ void check_options(const RemeshOptions& o) {
   if (!(o.sharp_angle_deg > 0 && o.sharp_angle_deg <= 180))
     throw InvalidOptionError("sharp_angle_deg", "`sharp_angle_deg` must lie in (0, 180]");
   if (o.relaxation_sweeps < 0) throw InvalidOptionError("relaxation_sweeps", "`relaxation_sweeps` must be >= 0");
+  if (o.lattice_flow && o.method != RemeshMethod::position_field)
+    throw InvalidOptionError("lattice_flow", "`lattice_flow` is a step of the field route (--method field)");
 }
 
 // Components of the input with less area than a cell's square: they are kept (the topology

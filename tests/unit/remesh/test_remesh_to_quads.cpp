@@ -324,6 +324,10 @@ TEST(Remesh, refuses_bad_options_naming_the_field) {
   RemeshOptions flat = with_cell(0.3);
   flat.sharp_angle_deg = 0;
   EXPECT_EQ(field_of(flat), "sharp_angle_deg");
+  RemeshOptions flow_without_field = with_cell(0.3);
+  flow_without_field.method = RemeshMethod::triangle_pairing;
+  flow_without_field.lattice_flow = true;
+  EXPECT_EQ(field_of(flow_without_field), "lattice_flow");
   EXPECT_THROW(remesh_to_quads(Mesh(), with_cell(1)), InvalidInputError);
 }
 
