@@ -37,17 +37,11 @@ class CornerAdjuster {
     // What is broken, found once; later rounds look only there and where moves were made.
     for (Face f : mesh_.faces())
       if (face_defects(mesh_, f, options_.geometry) > 0) watched_faces_.push_back(f);
-    for (Vertex v : mesh_.vertices())
-      if (vertex_defects(mesh_, v, options_.geometry) > 0) watched_vertices_.push_back(v);
     for (int round = 0; round < options_.max_rounds; ++round) {
       bool improved = false;
       const std::vector<Face> faces = unique(watched_faces_);
-      const std::vector<Vertex> vertices = unique(watched_vertices_);
       for (Face f : faces)
         if (face_defects(mesh_, f, options_.geometry) > 0) improved |= improve(corners_of(f));
-      if (options_.unfold_fans)
-        for (Vertex v : vertices)
-          if (vertex_defects(mesh_, v, options_.geometry) > 0) improved |= improve(star_of(v));
       if (!improved) break;
     }
     for (Vertex v : mesh_.vertices()) result.adjusted_corners += mesh_.point(v) != start_[v.idx()] ? 1 : 0;
@@ -81,17 +75,6 @@ class CornerAdjuster {
     std::vector<Vertex> corners;
     for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) corners.push_back(v);
     return corners;
-  }
-
-  // v and the other corners of the faces around it: what shapes v's fan.
-  std::vector<Vertex> star_of(Vertex v) const {
-    std::vector<Vertex> star{v};
-    for (Face f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_))
-      if (f != Face())
-        for (Vertex u : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) star.push_back(u);
-    std::sort(star.begin(), star.end());
-    star.erase(std::unique(star.begin(), star.end()), star.end());
-    return star;
   }
 
   // The defects a move of `vertices` can change: the faces at them and the fans of those faces' corners.
@@ -199,7 +182,6 @@ class CornerAdjuster {
     Move& move = moves[best_move];
     swap_points(move);
     watched_faces_.insert(watched_faces_.end(), region.faces.begin(), region.faces.end());
-    watched_vertices_.insert(watched_vertices_.end(), region.corners.begin(), region.corners.end());
     for (std::size_t i = 0; i < move.vertices.size(); ++i) {
       const Vertex v = move.vertices[i];
       if (move.scales[i] < 0) {
@@ -222,7 +204,6 @@ class CornerAdjuster {
   std::vector<double> base_fraction_, scale_;
   std::vector<int> nudges_;
   std::vector<Face> watched_faces_;  // found broken, or in the region of a move
-  std::vector<Vertex> watched_vertices_;
 };
 
 }  // namespace

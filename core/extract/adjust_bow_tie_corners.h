@@ -16,9 +16,6 @@ struct CornerAdjustmentOptions {
   double border_nudge = 1.0 / 16;  // the same on the border (0: the border never moves)
   int max_nudges = 2;              // per corner that stays
   int max_rounds = 8;              // passes over what is still broken
-  // Also start moves from folded fans and closed corners about a vertex's mean normal (not only
-  // from faces that overlap themselves or have a needle corner in their own plane).
-  bool unfold_fans = false;
   BowTieGeometryOptions geometry;  // what counts as broken: vertex_defects, face_defects
 };
 
