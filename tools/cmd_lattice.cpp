@@ -155,6 +155,9 @@ struct LatticeCommand {
       non_quads = 0;
     }
     std::optional<ExtractResult> extracted;
+    // Taken before the bow tie mesh moves into `mesh` (its geometry counts are read from that mesh).
+    // A mesh taken as it is had no extraction: its extraction counts are all zero.
+    nlohmann::json extraction = extraction_report(ExtractResult{});
     std::vector<BowTieCell> cells;  // each bow tie's own pattern, for the predicted elasticity
     if (route == Route::extract) {
       if (non_quads > 0)
@@ -163,6 +166,7 @@ struct LatticeCommand {
       extracted = extract_bow_ties(mesh, extract);
       print_extraction_table(std::cerr, input.string(), *extracted);
       cells = local_bow_tie_cells(mesh, extracted->bow_tie_mesh, lattice.strut_width);
+      if (wants_report(report)) extraction = extraction_report(*extracted);
       mesh = std::move(extracted->bow_tie_mesh);
     } else if (!direct) {
       std::cerr << input.string() << ": " << (as_is ? "--as-is" : "not a quad mesh") << ": its "
@@ -211,7 +215,7 @@ struct LatticeCommand {
       hint_cell_if_faces_closed_for_collisions(result,
                                                cell.value_or(default_cell_per_strut_width * lattice.strut_width));
     if (wants_report(report)) {
-      nlohmann::json j = lattice_report(extracted, result, factor, seconds);
+      nlohmann::json j = lattice_report(extraction, extracted.has_value(), result, factor, seconds);
       if (remeshed) j["remesh"] = remesh_report(*remeshed, factor);
       if (direct) {
         for (const char* quad_key : {"quads", "paired_quads", "internally_paired_quads"}) j.erase(quad_key);
@@ -316,11 +320,9 @@ struct LatticeCommand {
     std::fprintf(stderr, "wrote %s\n", output.string().c_str());
   }
 
-  nlohmann::json lattice_report(const std::optional<ExtractResult>& extracted, const LatticeResult& r, double factor,
+  nlohmann::json lattice_report(nlohmann::json j, bool extracted, const LatticeResult& r, double factor,
                                 double seconds) const {
-    // A mesh taken as it is had no extraction: its extraction counts are all zero.
-    nlohmann::json j = extraction_report(extracted.value_or(ExtractResult{}));
-    j["extracted"] = extracted.has_value();
+    j["extracted"] = extracted;
     j["extract_seconds"] = j["seconds"];
     nlohmann::json repairs = nlohmann::json::array();
     for (const Repair& repair : r.repairs)

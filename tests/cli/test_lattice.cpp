@@ -197,6 +197,16 @@ TEST(CliLattice, goblet_keeps_the_pairing_counts_sizes_and_one_part) {
   EXPECT_EQ(report["strut_width_mm"], 1.2);
   EXPECT_EQ(report["strut_thickness_mm"], 1.0);
   EXPECT_EQ(report["triangles"].get<std::size_t>() * 50 + 84, file_bytes(out).size());  // binary STL
+  // The bow tie mesh's geometry counts are extract's for the same mesh (the goblet's rim has flat corners).
+  const auto extracted = folder.file("goblet.json");
+  ASSERT_EQ(run_auxmesh(test::extract_arguments(model_file("goblet.obj"), folder.file("goblet.ply"),
+                                                " --report " + shell_quoted(extracted)))
+                .exit_code,
+            0);
+  const nlohmann::json extract_report = nlohmann::json::parse(file_bytes(extracted));
+  EXPECT_GT(extract_report["flat_corners"].get<std::size_t>(), 0);
+  for (const char* key : {"adjusted_corners", "folded_vertices", "overlapping_faces", "closed_corners", "flat_corners"})
+    EXPECT_EQ(report[key], extract_report[key]) << key;
   // The predicted elasticity of its bow ties (PLA by default), all of them re-entrant.
   const auto& m = report["mechanics"];
   EXPECT_EQ(m["bow_ties"], 448);
