@@ -76,6 +76,19 @@ void print_breakdown(const std::string& name, const SlicerEstimate& e) {
   row("z and other", 0, 0, 0, b.other_seconds);
 }
 
+// What the slicer is told for `key`, in mm: `fallback` (auxmesh's own value) unless a later
+// setting ("key = value", from --slicer-set or a machine) replaces it, as it does in the config.
+std::string slicer_mm(const std::vector<std::string>& settings, const std::string& key, double fallback,
+                      const char* format) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, format, fallback);
+  std::string value = buffer;
+  const std::string prefix = key + " = ";
+  for (const std::string& setting : settings)
+    if (setting.compare(0, prefix.size(), prefix) == 0) value = setting.substr(prefix.size());
+  return value;
+}
+
 struct EstimateCommand {
   std::filesystem::path mesh, compare, report;
   PrintEstimateOptions options;
@@ -173,16 +186,18 @@ struct EstimateCommand {
     else if (options.supports)
       std::printf("  no estimate with supports: %s\n", (a.slicer_supported ? b->slicer_note : a.slicer_note).c_str());
     if (sla)
-      std::printf("  (PrusaSlicer SLA: %g x %g mm display, %.3f mm pixels, %.3f mm layers, resin %g g/ml%s)\n",
+      std::printf("  (PrusaSlicer SLA: %g x %g mm display, %.3f mm pixels, %s mm layers, resin %g g/ml%s)\n",
                   options.resin.display_width, options.resin.display_height, options.resin.pixel_mm(),
-                  options.resin.layer_height, options.resin.resin_density,
-                  options.supports ? "; supports and pad as PrusaSlicer makes them" : "");
+                  slicer_mm(options.slicer_settings, "layer_height", options.resin.layer_height, "%.3f").c_str(),
+                  options.resin.resin_density, options.supports ? "; supports and pad as PrusaSlicer makes them" : "");
     else
-      std::printf("  (PrusaSlicer: %s, no infill, %.2f mm layers, %.2f mm nozzle%s%s%s%s; print time %s)\n",
-                  options.supports ? "without and with supports" : "no supports", options.layer_height,
-                  options.nozzle_diameter, machine == "default" ? "" : ", machine limits of ",
-                  machine == "default" ? "" : machine.c_str(), thin_struts ? ", thin-strut settings" : "",
-                  slicer_settings.empty() ? "" : ", --slicer-set", minutes(a.slicer->print_seconds).c_str());
+      std::printf("  (PrusaSlicer: %s, no infill, %s mm layers, %s mm nozzle%s%s%s%s; print time %s)\n",
+                  options.supports ? "without and with supports" : "no supports",
+                  slicer_mm(options.slicer_settings, "layer_height", options.layer_height, "%.2f").c_str(),
+                  slicer_mm(options.slicer_settings, "nozzle_diameter", options.nozzle_diameter, "%.2f").c_str(),
+                  machine == "default" ? "" : ", machine limits of ", machine == "default" ? "" : machine.c_str(),
+                  thin_struts ? ", thin-strut settings" : "", slicer_settings.empty() ? "" : ", --slicer-set",
+                  minutes(a.slicer->print_seconds).c_str());
     if (breakdown && !sla) {
       print_breakdown(mesh.string(), *a.slicer);
       if (b) print_breakdown(compare.string(), *b->slicer);

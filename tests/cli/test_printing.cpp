@@ -109,6 +109,8 @@ TEST(CliPrinting, slicer_set_replaces_a_thin_strut_setting) {
   // The torus is 8.18 mm high: a 0.2 mm first layer, then the user's 0.3 mm layers: 1 + 27 (at
   // estimate's own 0.2 mm it would be 41).
   EXPECT_EQ(j["slicer"]["gcode"]["layers"].get<int>(), 28);
+  EXPECT_NE(run.output.find(", 0.3 mm layers,"), std::string::npos) << "the summary names the layers sliced\n"
+                                                                    << run.output;
 }
 
 // A remeshed lattice that closes faces for collisions says so with its count and suggests another
