@@ -158,18 +158,24 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
     const internal::PositionField positions = internal::smooth_position_field(
         fine.mesh, fine_field, fine.feature_point,
         {.spacing = spacing, .smoothing_sweeps = options.position_sweeps, .seed = options.seed});
-    // With --lattice-flow: the steps made consistent around every triangle (QuadriFlow's flow)
-    // and the lattice points solved again to follow them, so that the collapse follows one
-    // lattice without tears.
+    // With --lattice-flow: the steps made consistent around the triangles where a tear can be
+    // mended near where it is (QuadriFlow's flow), the lattice points solved again to follow
+    // them, and every vertex snapped to its nearest point of that lattice, so that no group of
+    // vertices sharing a point spans two cells; the collapse follows the snapped points' steps.
     std::vector<internal::LatticeStep> steps = internal::edge_lattice_steps(fine.mesh, positions);
-    internal::PositionField followed;
+    internal::PositionField snapped;
     internal::LatticeCollapseOptions collapse;
     if (options.lattice_flow) {
-      steps = internal::consistent_lattice_steps(fine.mesh, positions, std::move(steps)).step;
-      followed = internal::lattice_points_following(fine.mesh, positions, steps);
+      // Leaving a tear costs as much as about 20 changes of the cheapest kind: mending far ones
+      // took half rows of cells away (a 10^6-triangle torus: 18% fewer quads, 155 folded).
+      const internal::ConsistentLatticeSteps consistent =
+          internal::consistent_lattice_steps(fine.mesh, positions, std::move(steps), {.torn_face_cost = 4});
+      snapped = internal::snapped_to_nearest_lattice_points(
+          fine.mesh, internal::lattice_points_following(fine.mesh, positions, consistent.step));
+      steps = internal::edge_lattice_steps(fine.mesh, snapped);
       collapse.second_pass_corner_deg = 4;
     }
-    const internal::PositionField& lattice_field = options.lattice_flow ? followed : positions;
+    const internal::PositionField& lattice_field = options.lattice_flow ? snapped : positions;
     if (auto lattice =
             internal::collapse_to_lattice(fine.mesh, fine.feature_edge, lattice_field, steps, projection, collapse)) {
       triangles = {std::move(lattice->triangles), std::move(lattice->feature_edge), std::move(lattice->feature_point),

@@ -146,7 +146,7 @@ FaceStepSums face_step_sums(const Mesh& m, const PositionField& field, const std
 }
 
 ConsistentLatticeSteps consistent_lattice_steps(const Mesh& m, const PositionField& field,
-                                                std::vector<LatticeStep> step) {
+                                                std::vector<LatticeStep> step, const LatticeStepFlowOptions& options) {
   ConsistentLatticeSteps result;
   result.step = std::move(step);
   const FaceStepSums sums = face_step_sums(m, field, result.step);
@@ -217,11 +217,17 @@ ConsistentLatticeSteps consistent_lattice_steps(const Mesh& m, const PositionFie
   // A face's positive sum is supply, a negative one demand. The ground can give every demand and
   // take every supply (a tear may end in a singular face or at the border): of the flows that
   // meet them all, the cheapest pairs tears where that costs less than sending both to the ground.
+  // With a cost for leaving a tear, its supply may also go straight to the sink (its demand come
+  // straight from the source) at that cost: the tear stays.
   const std::uint32_t source = ground + 1, sink = ground + 2;
+  const std::optional<std::int64_t> leave =
+      options.torn_face_cost ? std::optional(std::llround(100 * *options.torn_face_cost)) : std::nullopt;
   int supply = 0, demand = 0;
   for (std::uint32_t v = 0; v < ground; ++v) {
     if (excess[v] > 0) graph.add_arc(source, v, int(excess[v]), 0, tail), supply += int(excess[v]);
     if (excess[v] < 0) graph.add_arc(v, sink, int(-excess[v]), 0, tail), demand -= int(excess[v]);
+    if (leave && excess[v] > 0) graph.add_arc(v, sink, int(excess[v]), *leave, tail);
+    if (leave && excess[v] < 0) graph.add_arc(source, v, int(-excess[v]), *leave, tail);
   }
   graph.add_arc(source, ground, demand, 0, tail);
   graph.add_arc(ground, sink, supply, 0, tail);

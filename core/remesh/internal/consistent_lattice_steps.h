@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace auxmesh::internal {
@@ -37,10 +38,19 @@ struct ConsistentLatticeSteps {
   std::size_t changed_edges = 0;      // edges whose step the flow changed
 };
 
+struct LatticeStepFlowOptions {
+  // What leaving a torn face's sum as it is costs, per unit, in the flow's units (a unit change
+  // of a step costs 0.2 at least): a tear is mended only where that is cheaper. Tears far from
+  // any partner are mended by long lines of changed steps that add or take away half a row of
+  // lattice cells, which stretches the cells along them. None: every tear the flow reaches is mended.
+  std::optional<double> torn_face_cost;
+};
+
 /// \pre `triangles` is a valid triangle mesh without removed elements, `field` its position field,
 ///      `step` per edge index (edge_lattice_steps of the field, or any other integer steps).
 ConsistentLatticeSteps consistent_lattice_steps(const Mesh& triangles, const PositionField& field,
-                                                std::vector<LatticeStep> step);
+                                                std::vector<LatticeStep> step,
+                                                const LatticeStepFlowOptions& options = {});
 
 /// The position field with its lattice points solved again to follow `step` (QuadriFlow's last
 /// solve): vertices joined by zero steps share one point, and the points of neighbouring groups

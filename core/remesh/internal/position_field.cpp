@@ -319,6 +319,14 @@ PositionField smooth_position_field(const Mesh& m, const CrossField& field, cons
   return pf;
 }
 
+PositionField snapped_to_nearest_lattice_points(const Mesh& m, PositionField pf) {
+  for (Vertex v : m.vertices()) {
+    const std::size_t i = v.idx();
+    pf.lattice_point[i] = nearest_lattice_point(frame_of(pf, i, pf.lattice_point[i]), m.point(v), pf.spacing);
+  }
+  return pf;
+}
+
 std::array<int, 2> lattice_step(const Mesh& m, const PositionField& pf, std::size_t i, std::size_t j) {
   const Point middle = middle_point(m.point(Vertex(i)), pf.normal[i], m.point(Vertex(j)), pf.normal[j]);
   const Compatible c =

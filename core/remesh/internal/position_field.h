@@ -34,6 +34,11 @@ struct PositionField {
 PositionField smooth_position_field(const Mesh& triangles, const CrossField& field, const std::vector<bool>& fixed,
                                     const PositionFieldOptions& options);
 
+/// Every vertex's lattice point replaced by the point of the same lattice (its point, its
+/// directions) nearest to the vertex: after the lattice points were solved to follow given
+/// steps, a vertex more than half a step from its point goes to the neighbouring one.
+PositionField snapped_to_nearest_lattice_points(const Mesh& triangles, PositionField field);
+
 /// The step between the lattice points of neighbouring vertices i and j, in lattice units along
 /// i's directions with j's cross turned to match: (0, 0) when they are the same point.
 std::array<int, 2> lattice_step(const Mesh& triangles, const PositionField& field, std::size_t i, std::size_t j);

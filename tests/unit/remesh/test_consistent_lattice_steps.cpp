@@ -12,22 +12,27 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace auxmesh {
 namespace {
 
-// A 24 x 24 grid of unit quads, each cut along a diagonal.
-Mesh flat_square() {
-  const PolygonSoup grid = polygon_soup_of(make_grid(24, 24, 1.0));
+// A quad mesh's quads, each cut along a diagonal.
+Mesh cut_into_triangles(const Mesh& quads, const std::string& name) {
+  const PolygonSoup grid = polygon_soup_of(quads);
   PolygonSoup soup{grid.points, {}};
   for (const auto& f : grid.faces) {
     soup.faces.push_back({f[0], f[1], f[2]});
     soup.faces.push_back({f[0], f[2], f[3]});
   }
-  return build_checked_mesh(soup, "flat square", {.allow_non_quads = true, .require_quads = false});
+  return build_checked_mesh(soup, name, {.allow_non_quads = true, .require_quads = false});
 }
+
+// A 24 x 24 grid of unit quads, each cut along a diagonal.
+Mesh flat_square() { return cut_into_triangles(make_grid(24, 24, 1.0), "flat square"); }
 
 Point centroid(const Mesh& m, Face f) {
   Vector sum(0, 0, 0);
@@ -158,6 +163,72 @@ TEST(ConsistentLatticeSteps, lattice_points_follow_zero_steps_into_one_point) {
     const Vector d = followed.lattice_point[b.idx()] - followed.lattice_point[a.idx()];
     const Vector expected = 2.5 * (steps[e.idx()][0] * q + steps[e.idx()][1] * t);
     EXPECT_LT(std::sqrt((d - expected).squared_length()), 1e-6) << e;
+  }
+}
+
+// Vertices joined by zero steps (a group: one vertex of the quad mesh) lying outside the cell
+// of their group's lattice point, the mean of its vertices' points: farther than half a step
+// from it (with 10% to spare) along either of their directions.
+std::size_t vertices_outside_their_groups_cell(const Mesh& m, const internal::PositionField& field,
+                                               const std::vector<internal::LatticeStep>& step) {
+  const std::size_t n = m.number_of_vertices();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t v = 0; v < n; ++v) parent[v] = v;
+  const auto root = [&](std::size_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (Edge e : m.edges())
+    if (step[e.idx()] == internal::LatticeStep{0, 0}) parent[root(m.vertex(e, 0).idx())] = root(m.vertex(e, 1).idx());
+  std::vector<Vector> sum(n, CGAL::NULL_VECTOR);
+  std::vector<double> count(n, 0);
+  for (std::size_t v = 0; v < n; ++v)
+    sum[root(v)] = sum[root(v)] + (field.lattice_point[v] - CGAL::ORIGIN), ++count[root(v)];
+  std::size_t outside = 0;
+  for (Vertex v : m.vertices()) {
+    const std::size_t g = root(v.idx());
+    const Vector d = m.point(v) - (CGAL::ORIGIN + sum[g] / count[g]);
+    const Vector q = field.direction[v.idx()], t = CGAL::cross_product(field.normal[v.idx()], q);
+    outside += std::max(std::abs(d * q), std::abs(d * t)) > 0.55 * field.spacing;
+  }
+  return outside;
+}
+
+// On a torus (no singularity, no border: every tear must be paired with another), QuadriFlow's
+// flow mending every tear moves lines of steps, and the groups joined across them stretch over
+// two cells: three times as many vertices lie outside their group's cell as with the field's own
+// steps (1,047 against 310 of 3,456 here). Mending only the tears with a partner nearby, then
+// snapping every vertex to its nearest point of the lattice solved to follow the steps, leaves
+// no more than the field's own (295; on this torus no tear has a partner near enough). (Groups still chain through the
+// tears left, as they do without the flow: a triangle with two zero steps and a third that is not.)
+TEST(ConsistentLatticeSteps, mending_near_tears_and_snapping_stretches_no_more_groups_than_the_field) {
+  const Mesh m = cut_into_triangles(make_torus(96, 36, 2.0, 0.75), "torus");
+  const internal::CrossField cross = internal::smooth_cross_field(m, std::vector<bool>(m.number_of_edges(), false));
+  const internal::PositionField field =
+      internal::smooth_position_field(m, cross, std::vector<bool>(m.number_of_vertices(), false), {.spacing = 0.5});
+  const std::vector<internal::LatticeStep> own = internal::edge_lattice_steps(m, field);
+  const std::size_t outside_with_own_steps = vertices_outside_their_groups_cell(m, field, own);
+  EXPECT_GT(outside_with_own_steps, 0u);
+
+  const internal::ConsistentLatticeSteps every = internal::consistent_lattice_steps(m, field, own);
+  EXPECT_GT(every.torn_faces_before, 0u);
+  EXPECT_EQ(every.torn_faces_after, 0u);
+  const internal::PositionField followed = internal::lattice_points_following(m, field, every.step);
+  EXPECT_GT(vertices_outside_their_groups_cell(m, followed, every.step), 2 * outside_with_own_steps);
+
+  const internal::ConsistentLatticeSteps near =
+      internal::consistent_lattice_steps(m, field, own, {.torn_face_cost = 4});
+  EXPECT_LE(near.torn_faces_after, near.torn_faces_before);
+  EXPECT_GT(near.torn_faces_after, 0u);  // tears with no partner nearby stay (here all 28 do)
+  const internal::PositionField snapped =
+      internal::snapped_to_nearest_lattice_points(m, internal::lattice_points_following(m, field, near.step));
+  EXPECT_LE(vertices_outside_their_groups_cell(m, snapped, internal::edge_lattice_steps(m, snapped)),
+            outside_with_own_steps);
+  // Each vertex's point is the nearest of its solved lattice's: half a step from it at most.
+  for (Vertex v : m.vertices()) {
+    const Vector d = m.point(v) - snapped.lattice_point[v.idx()];
+    const Vector q = snapped.direction[v.idx()], t = CGAL::cross_product(snapped.normal[v.idx()], q);
+    EXPECT_LE(std::max(std::abs(d * q), std::abs(d * t)), 0.5 * 0.5 + 1e-9) << v;
   }
 }
 

@@ -215,6 +215,24 @@ TEST_P(RemeshGenerated, keeps_its_topology_with_the_lattice_flow) {
 
 INSTANTIATE_TEST_SUITE_P(Surfaces, RemeshGenerated, ::testing::Range(0, int(generated_surfaces().size())));
 
+// The 10^6-triangle torus of issue 10 in small (30,000 triangles to 3,000 quads): mending every
+// tear took half rows of cells away (`auxmesh model torus --width 173 --height 87` remeshed so:
+// 2,696 quads, 2 folded, Hausdorff 1.26 x the default's). Mending only the tears with a partner
+// nearby and snapping every vertex to its nearest point of the solved lattice keeps the quads
+// asked for, folds none and stays about as close as the default.
+TEST(Remesh, lattice_flow_on_a_fine_torus_keeps_the_quad_count_and_folds_nothing) {
+  const Mesh input = checked(triangulated(polygon_soup_of(make_torus(173, 87, 2.0, 0.75))));
+  RemeshOptions flow = with_quads(3000);
+  flow.lattice_flow = true;
+  const RemeshResult r = remesh_to_quads(input, flow);
+  const RemeshResult plain = remesh_to_quads(input, with_quads(3000));
+  expect_valid_flow_remesh(input, r, r.cell, "fine torus");
+  EXPECT_NEAR(double(r.quads.number_of_faces()), 3000.0, 0.05 * 3000) << "quads asked: 3000";
+  EXPECT_EQ(r.folded_faces, 0u);
+  EXPECT_LE(r.hausdorff, 1.25 * plain.hausdorff) << "default route: " << plain.hausdorff;
+  EXPECT_LE(r.mean_distance, 1.1 * plain.mean_distance) << "default route: " << plain.mean_distance;
+}
+
 TEST(Remesh, genus_two_plate_keeps_its_sharp_edges_as_quad_edges) {
   const Mesh input = checked(triangulated(genus_two_plate()));
   const RemeshResult r = remesh_to_quads(input, with_cell(0.4));
