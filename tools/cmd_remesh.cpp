@@ -54,8 +54,8 @@ void add_remesh(CLI::App& app) {
          "(isotropic triangles paired along the cross field)")
       ->check(CLI::IsMember({"field", "pairing"}));
   sub->add_flag("--lattice-flow", command->remesh.lattice_flow,
-                "with --method field: make the lattice's steps consistent by a minimum-cost flow first (fewer "
-                "singular vertices; on some meshes farther from the input)");
+                "with --method field: mend the lattice's tears that have a partner nearby by a minimum-cost flow, "
+                "then snap the vertices to the lattice solved again (off by default: not better on every mesh)");
   sub->add_option("--seed", command->remesh.seed, "orders the field's sweeps and breaks ties: same seed, same mesh");
   sub->add_option("--sharp-angle", command->remesh.sharp_angle_deg,
                   "edges with a dihedral angle above this (degrees) are features the quads follow");

@@ -249,8 +249,7 @@ ConsistentLatticeSteps consistent_lattice_steps(const Mesh& m, const PositionFie
   return result;
 }
 
-PositionField lattice_points_following(const Mesh& m, const PositionField& field,
-                                       const std::vector<LatticeStep>& step) {
+ZeroStepGroups zero_step_groups(const Mesh& m, const std::vector<LatticeStep>& step) {
   const std::size_t n = m.number_of_vertices();
   std::vector<std::size_t> parent(n);
   for (std::size_t v = 0; v < n; ++v) parent[v] = v;
@@ -260,11 +259,20 @@ PositionField lattice_points_following(const Mesh& m, const PositionField& field
   };
   for (Edge e : m.edges())
     if (step[e.idx()] == LatticeStep{0, 0}) parent[root(m.vertex(e, 0).idx())] = root(m.vertex(e, 1).idx());
-  std::vector<int> group(n, -1);
-  int groups = 0;
+  ZeroStepGroups groups;
+  groups.group.assign(n, -1);
   for (std::size_t v = 0; v < n; ++v)
-    if (group[root(v)] < 0) group[root(v)] = groups++;
-  for (std::size_t v = 0; v < n; ++v) group[v] = group[root(v)];
+    if (groups.group[root(v)] < 0) groups.group[root(v)] = groups.count++;
+  for (std::size_t v = 0; v < n; ++v) groups.group[v] = groups.group[root(v)];
+  return groups;
+}
+
+PositionField lattice_points_following(const Mesh& m, const PositionField& field,
+                                       const std::vector<LatticeStep>& step) {
+  const std::size_t n = m.number_of_vertices();
+  const ZeroStepGroups zero_step = zero_step_groups(m, step);
+  const std::vector<int>& group = zero_step.group;
+  const int groups = zero_step.count;
 
   // Normal equations of: X[group(w)] - X[group(u)] = spacing (step along u's directions) per
   // edge (u, w) between groups, and anchor (X[group(v)] = the field's point of v) per vertex.

@@ -52,6 +52,15 @@ ConsistentLatticeSteps consistent_lattice_steps(const Mesh& triangles, const Pos
                                                 std::vector<LatticeStep> step,
                                                 const LatticeStepFlowOptions& options = {});
 
+struct ZeroStepGroups {
+  std::vector<int> group;  // per vertex index: 0 to count - 1
+  int count = 0;
+};
+
+/// The vertices joined by edges of zero step (`step` per edge index): each group shares one
+/// lattice point and becomes one vertex of the quad mesh.
+ZeroStepGroups zero_step_groups(const Mesh& triangles, const std::vector<LatticeStep>& step);
+
 /// The position field with its lattice points solved again to follow `step` (QuadriFlow's last
 /// solve): vertices joined by zero steps share one point, and the points of neighbouring groups
 /// lie their steps apart in the least-squares sense, weakly held where the field had them.

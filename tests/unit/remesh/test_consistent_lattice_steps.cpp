@@ -171,22 +171,16 @@ TEST(ConsistentLatticeSteps, lattice_points_follow_zero_steps_into_one_point) {
 // from it (with 10% to spare) along either of their directions.
 std::size_t vertices_outside_their_groups_cell(const Mesh& m, const internal::PositionField& field,
                                                const std::vector<internal::LatticeStep>& step) {
-  const std::size_t n = m.number_of_vertices();
-  std::vector<std::size_t> parent(n);
-  for (std::size_t v = 0; v < n; ++v) parent[v] = v;
-  const auto root = [&](std::size_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (Edge e : m.edges())
-    if (step[e.idx()] == internal::LatticeStep{0, 0}) parent[root(m.vertex(e, 0).idx())] = root(m.vertex(e, 1).idx());
-  std::vector<Vector> sum(n, CGAL::NULL_VECTOR);
-  std::vector<double> count(n, 0);
-  for (std::size_t v = 0; v < n; ++v)
-    sum[root(v)] = sum[root(v)] + (field.lattice_point[v] - CGAL::ORIGIN), ++count[root(v)];
+  const internal::ZeroStepGroups groups = internal::zero_step_groups(m, step);
+  std::vector<Vector> sum(groups.count, CGAL::NULL_VECTOR);
+  std::vector<double> count(groups.count, 0);
+  for (Vertex v : m.vertices()) {
+    const int g = groups.group[v.idx()];
+    sum[g] = sum[g] + (field.lattice_point[v.idx()] - CGAL::ORIGIN), ++count[g];
+  }
   std::size_t outside = 0;
   for (Vertex v : m.vertices()) {
-    const std::size_t g = root(v.idx());
+    const int g = groups.group[v.idx()];
     const Vector d = m.point(v) - (CGAL::ORIGIN + sum[g] / count[g]);
     const Vector q = field.direction[v.idx()], t = CGAL::cross_product(field.normal[v.idx()], q);
     outside += std::max(std::abs(d * q), std::abs(d * t)) > 0.55 * field.spacing;
