@@ -192,10 +192,11 @@ TEST_P(RemeshGenerated, keeps_every_invariant) {
   EXPECT_GT(r.regular_fraction, 0.75) << s.name;
 }
 
-// With the lattice's steps made consistent by the flow first (--lattice-flow, not the default):
-// what holds by construction (a valid pure-quad mesh, the input's topology) and the distance.
-// Not the shape bounds: it leaves 8 folded quads on the sphere and torus and 4-5 non-convex
-// quads on the penguin and fish control meshes, over what the default route is held to.
+// With the lattice's tears mended by the flow first (--lattice-flow, not the default): what holds
+// by construction (a valid pure-quad mesh, the input's topology) and the distance. Every other
+// surface is held to the default route's shape bounds too; the sphere and torus gets 3 folded
+// quads there (mending every tear, before the snap, left 8, and 4-5 non-convex quads on the
+// penguin and fish control meshes).
 void expect_valid_flow_remesh(const Mesh& input, const RemeshResult& r, double cell, const std::string& name) {
   SCOPED_TRACE(name);
   ASSERT_NO_THROW(build_checked_mesh(polygon_soup_of(r.quads), name)) << "not a valid pure-quad mesh";
@@ -209,7 +210,12 @@ TEST_P(RemeshGenerated, keeps_its_topology_with_the_lattice_flow) {
   RemeshOptions options = with_cell(s.cell);
   options.lattice_flow = true;
   const RemeshResult r = remesh_to_quads(input, options);
-  expect_valid_flow_remesh(input, r, s.cell, s.name);
+  if (s.name == "sphere and torus") {
+    expect_valid_flow_remesh(input, r, s.cell, s.name);
+    EXPECT_LE(r.folded_faces, r.quads.number_of_faces() / 100);
+  } else {
+    expect_valid_remesh(input, r, s.cell, s.name);
+  }
   EXPECT_GT(r.regular_fraction, 0.75) << s.name;
 }
 
@@ -365,7 +371,7 @@ TEST_P(RemeshSharedMesh, keeps_its_topology_with_the_lattice_flow) {
   RemeshOptions options = with_quads(1500);
   options.lattice_flow = true;
   const RemeshResult r = remesh_to_quads(input, options);
-  expect_valid_flow_remesh(input, r, r.cell, GetParam());
+  expect_valid_remesh(input, r, r.cell, GetParam(), true);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RemeshSharedMesh,
