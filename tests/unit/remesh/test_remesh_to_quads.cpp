@@ -222,10 +222,10 @@ TEST_P(RemeshGenerated, keeps_its_topology_with_the_lattice_flow) {
 INSTANTIATE_TEST_SUITE_P(Surfaces, RemeshGenerated, ::testing::Range(0, int(generated_surfaces().size())));
 
 // The 10^6-triangle torus of issue 10 in small (30,000 triangles to 3,000 quads): mending every
-// tear took half rows of cells away (`auxmesh model torus --width 173 --height 87` remeshed so:
-// 2,696 quads, 2 folded, Hausdorff 1.26 x the default's). Mending only the tears with a partner
-// nearby and snapping every vertex to its nearest point of the solved lattice keeps the quads
-// asked for, folds none and stays about as close as the default.
+// tear took half rows of cells away (here: 3 folded quads, Hausdorff 1.69 x the default's; the
+// same torus cut the other way, `auxmesh model torus --width 173 --height 87`: 2,696 quads).
+// Mending only the tears with a partner nearby and snapping every vertex to its nearest point of
+// the solved lattice keeps the quads asked for, folds none and stays about as close as the default.
 TEST(Remesh, lattice_flow_on_a_fine_torus_keeps_the_quad_count_and_folds_nothing) {
   const Mesh input = checked(triangulated(polygon_soup_of(make_torus(173, 87, 2.0, 0.75))));
   RemeshOptions flow = with_quads(3000);
