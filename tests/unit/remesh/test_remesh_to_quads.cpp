@@ -192,10 +192,11 @@ TEST_P(RemeshGenerated, keeps_every_invariant) {
   EXPECT_GT(r.regular_fraction, 0.75) << s.name;
 }
 
-// With the lattice's steps made consistent by the flow first (--lattice-flow, not the default):
-// what holds by construction (a valid pure-quad mesh, the input's topology) and the distance.
-// Not the shape bounds: it leaves 8 folded quads on the sphere and torus and 4-5 non-convex
-// quads on the penguin and fish control meshes, over what the default route is held to.
+// With the lattice's tears mended by the flow first (--lattice-flow, not the default): what holds
+// by construction (a valid pure-quad mesh, the input's topology) and the distance. Every other
+// surface is held to the default route's shape bounds too; the sphere and torus gets 3 folded
+// quads there (mending every tear, before the snap, left 8, and 4-5 non-convex quads on the
+// penguin and fish control meshes).
 void expect_valid_flow_remesh(const Mesh& input, const RemeshResult& r, double cell, const std::string& name) {
   SCOPED_TRACE(name);
   ASSERT_NO_THROW(build_checked_mesh(polygon_soup_of(r.quads), name)) << "not a valid pure-quad mesh";
@@ -209,11 +210,34 @@ TEST_P(RemeshGenerated, keeps_its_topology_with_the_lattice_flow) {
   RemeshOptions options = with_cell(s.cell);
   options.lattice_flow = true;
   const RemeshResult r = remesh_to_quads(input, options);
-  expect_valid_flow_remesh(input, r, s.cell, s.name);
+  if (s.name == "sphere and torus") {
+    expect_valid_flow_remesh(input, r, s.cell, s.name);
+    EXPECT_LE(r.folded_faces, r.quads.number_of_faces() / 100);
+  } else {
+    expect_valid_remesh(input, r, s.cell, s.name);
+  }
   EXPECT_GT(r.regular_fraction, 0.75) << s.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Surfaces, RemeshGenerated, ::testing::Range(0, int(generated_surfaces().size())));
+
+// The 10^6-triangle torus of issue 10 in small (30,000 triangles to 3,000 quads): mending every
+// tear took half rows of cells away (here: 3 folded quads, Hausdorff 1.69 x the default's; the
+// same torus cut the other way, `auxmesh model torus --width 173 --height 87`: 2,696 quads).
+// Mending only the tears with a partner nearby and snapping every vertex to its nearest point of
+// the solved lattice keeps the quads asked for, folds none and stays about as close as the default.
+TEST(Remesh, lattice_flow_on_a_fine_torus_keeps_the_quad_count_and_folds_nothing) {
+  const Mesh input = checked(triangulated(polygon_soup_of(make_torus(173, 87, 2.0, 0.75))));
+  RemeshOptions flow = with_quads(3000);
+  flow.lattice_flow = true;
+  const RemeshResult r = remesh_to_quads(input, flow);
+  const RemeshResult plain = remesh_to_quads(input, with_quads(3000));
+  expect_valid_flow_remesh(input, r, r.cell, "fine torus");
+  EXPECT_NEAR(double(r.quads.number_of_faces()), 3000.0, 0.05 * 3000) << "quads asked: 3000";
+  EXPECT_EQ(r.folded_faces, 0u);
+  EXPECT_LE(r.hausdorff, 1.25 * plain.hausdorff) << "default route: " << plain.hausdorff;
+  EXPECT_LE(r.mean_distance, 1.1 * plain.mean_distance) << "default route: " << plain.mean_distance;
+}
 
 TEST(Remesh, genus_two_plate_keeps_its_sharp_edges_as_quad_edges) {
   const Mesh input = checked(triangulated(genus_two_plate()));
@@ -347,7 +371,7 @@ TEST_P(RemeshSharedMesh, keeps_its_topology_with_the_lattice_flow) {
   RemeshOptions options = with_quads(1500);
   options.lattice_flow = true;
   const RemeshResult r = remesh_to_quads(input, options);
-  expect_valid_flow_remesh(input, r, r.cell, GetParam());
+  expect_valid_remesh(input, r, r.cell, GetParam(), true);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RemeshSharedMesh,
