@@ -126,8 +126,50 @@ class CornerAdjuster {
     move.scales.push_back(scale);
   }
 
+  // Moves of v a share of the way towards the centre of each of its faces (no scale: the corner
+  // leaves where its attraction put it).
+  void add_nudges(std::vector<Move>& moves, Vertex v, double nudge) const {
+    if (nudge <= 0 || nudges_[v.idx()] >= options_.max_nudges) return;
+    for (Face f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
+      if (f == Face()) continue;
+      Vector sum(0, 0, 0);
+      std::size_t corners = 0;
+      for (Vertex u : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
+        sum = sum + (mesh_.point(u) - CGAL::ORIGIN);
+        ++corners;
+      }
+      const Point centre = CGAL::ORIGIN + sum / double(corners);
+      Move& m = moves.emplace_back();
+      m.vertices.push_back(v);
+      m.points.push_back(mesh_.point(v) + nudge * (centre - mesh_.point(v)));
+      m.scales.push_back(-1);
+    }
+  }
+
+  // Moves of an interior vertex towards the mean of its neighbours, half-way and all the way (the
+  // step that untangles a face folded over itself, where no attraction along the input edges does).
+  void add_smoothing(std::vector<Move>& moves, Vertex v) const {
+    if (mesh_.is_border(v) || nudges_[v.idx()] >= options_.max_nudges) return;
+    Vector sum(0, 0, 0);
+    std::size_t neighbours = 0;
+    for (Vertex u : CGAL::vertices_around_target(mesh_.halfedge(v), mesh_)) {
+      sum = sum + (mesh_.point(u) - CGAL::ORIGIN);
+      ++neighbours;
+    }
+    const Point mean = CGAL::ORIGIN + sum / double(neighbours);
+    for (double share : {0.5, 1.0}) {
+      Move& m = moves.emplace_back();
+      m.vertices.push_back(v);
+      m.points.push_back(mesh_.point(v) + share * (mean - mesh_.point(v)));
+      m.scales.push_back(-1);
+    }
+  }
+
   // The candidate moves among `vertices`: halve one moved corner's attraction, or all of theirs
-  // together; nudge one corner that stays towards the centre of one of its faces.
+  // together; nudge one corner towards the centre of one of its faces: a corner that stays, or
+  // one that slid along an interior input edge (off that edge: where the input edge it slid along
+  // is collinear with the one its neighbour slid along, on either side of their input vertex, no
+  // attraction takes it off their line; on the border that vertex cannot move far).
   std::vector<Move> candidates(const std::vector<Vertex>& vertices) const {
     std::vector<Move> moves;
     Move all;
@@ -139,24 +181,14 @@ class CornerAdjuster {
         continue;
       }
       // A border vertex moves less: the border's shape moves with it.
-      const double nudge = mesh_.is_border(v) ? options_.border_nudge : options_.nudge;
-      if (nudge <= 0 || nudges_[v.idx()] >= options_.max_nudges) continue;
-      for (Face f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
-        if (f == Face()) continue;
-        Vector sum(0, 0, 0);
-        std::size_t corners = 0;
-        for (Vertex u : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
-          sum = sum + (mesh_.point(u) - CGAL::ORIGIN);
-          ++corners;
-        }
-        const Point centre = CGAL::ORIGIN + sum / double(corners);
-        Move& m = moves.emplace_back();
-        m.vertices.push_back(v);
-        m.points.push_back(mesh_.point(v) + nudge * (centre - mesh_.point(v)));
-        m.scales.push_back(-1);
-      }
+      add_nudges(moves, v, mesh_.is_border(v) ? options_.border_nudge : options_.nudge);
     }
     if (all.vertices.size() > 1) moves.push_back(std::move(all));
+    // Then the moves off the input edges, smoothing last: earlier moves win ties, so these are
+    // taken only where the attractions and the nudges of corners that stay do worse.
+    for (Vertex v : vertices)
+      if (moved(v) && !mesh_.is_border(v)) add_nudges(moves, v, options_.slid_nudge);
+    for (Vertex v : vertices) add_smoothing(moves, v);
     return moves;
   }
 

@@ -14,6 +14,7 @@ struct CornerAdjustmentOptions {
   double min_scale = 1.0 / 16;     // a moved corner keeps at least this share of its attraction
   double nudge = 0.25;             // a corner that stays at an input vertex moves this share towards a face's centre
   double border_nudge = 1.0 / 16;  // the same on the border (0: the border never moves)
+  double slid_nudge = 0.25;        // a corner that slid along an interior input edge moves this share off it (0: never)
   int max_nudges = 2;              // per corner that stays
   int max_rounds = 8;              // passes over what is still broken
   BowTieGeometryOptions geometry;  // what counts as broken: vertex_defects, face_defects

@@ -111,6 +111,20 @@ FaceInset2D face_inset_2d(const Mesh& mesh, const Frame& frame, std::size_t r, d
   return face;
 }
 
+// A triangle with a corner within sliver_deg of 180 degrees (2D).
+constexpr double sliver_deg = 1.0;
+bool sliver(const Point2& a, const Point2& b, const Point2& c) {
+  const std::array<Point2, 3> p{a, b, c};
+  for (int i = 0; i < 3; ++i) {
+    const Kernel::Vector_2 u = p[(i + 1) % 3] - p[i], w = p[(i + 2) % 3] - p[i];
+    const double cross = u.x() * w.y() - u.y() * w.x(), dot = u * w;
+    if (dot < 0 && std::abs(cross) < std::sin(sliver_deg * std::numbers::pi / 180) *
+                                         std::sqrt(u.squared_length() * w.squared_length()))
+      return true;
+  }
+  return false;
+}
+
 // Two edges of the band's triangulation meet only in a shared endpoint and do not overlap.
 bool edges_conflict(const std::vector<Point2>& points, std::array<std::size_t, 2> s, std::array<std::size_t, 2> t) {
   for (int i = 0; i < 2; ++i)
@@ -413,7 +427,16 @@ Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& p
       };
       const bool curved = !frame.curved_face_triangles[r].empty();
       std::vector<std::array<std::size_t, 3>> triangles = frame.curved_face_triangles[r];
-      bool capped = curved || triangulate_least_area(points, faces_up, triangles);
+      // A corner of about 180 degrees (a slid corner on a straight edge of a gap face) is where
+      // least area cuts a sliver ear: its chord runs along the corner's two edges, and once the
+      // nodes are offset along their differing normals the sliver turns over and the caps of the
+      // faces meeting at that corner cross the chord. Slivers are avoided where a triangulation
+      // without them exists.
+      const auto well_shaped = [&](std::size_t a, std::size_t b, std::size_t c) {
+        return !sliver(polygon[a], polygon[b], polygon[c]) && faces_up(a, b, c);
+      };
+      bool capped = curved || triangulate_least_area(points, well_shaped, triangles) ||
+                    triangulate_least_area(points, faces_up, triangles);
       if (capped && !all_chords_new(triangles)) {
         // The least-area caps with new chords only (curved faces: any non-degenerate triangles).
         triangles.clear();

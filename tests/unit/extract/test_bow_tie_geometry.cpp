@@ -235,6 +235,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BowTieGeometryRealMesh);
 
 // fandisk and hand needed a local wrap at 100 mm with the fixed attractions (gaps running back
 // over their own vertex at a crease); with the corners moved back, the local repairs suffice.
+// inspired's needle gaps sit at border vertices: their slid corners move off the input edges.
 class BowTieGeometryLatticeWithoutUnion : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BowTieGeometryLatticeWithoutUnion, at_100_mm) {
@@ -251,7 +252,8 @@ TEST_P(BowTieGeometryLatticeWithoutUnion, at_100_mm) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, BowTieGeometryLatticeWithoutUnion,
-                         ::testing::Values("fandisk_quads.off", "hand_lowres_quadriflow.obj"));
+                         ::testing::Values("fandisk_quads.off", "hand_lowres_quadriflow.obj",
+                                           "inspired_mesh_quads_Conjugate.off"));
 
 }  // namespace
 }  // namespace auxmesh
