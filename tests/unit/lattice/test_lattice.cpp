@@ -2,6 +2,8 @@
 // closed, open and folded ones, and every repair path.
 #include "core/lattice/lattice.h"
 
+#include "core/lattice/internal/construction.h"
+
 #include "core/mesh/errors.h"
 #include "core/mesh/models.h"
 #include "tests/support/expectations.h"
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -244,6 +247,63 @@ TEST(Lattice, rejects_bad_sizes_and_empty_meshes) {
   EXPECT_THROW(build_lattice(make_grid(1, 1), sizes(0, 1)), InvalidInputError);
   EXPECT_THROW(build_lattice(make_grid(1, 1), sizes(1, -1)), InvalidInputError);
   EXPECT_THROW(build_lattice(Mesh(), sizes(1, 1)), InvalidInputError);
+}
+
+// The largest corner (degrees) of each top cap triangle of ring 0, the face filled.
+std::vector<double> top_cap_largest_corners(const Mesh& polygons) {
+  const internal::Frame frame = internal::make_frame(polygons);
+  internal::Parameters parameters;
+  parameters.state.assign(frame.rings.size(), internal::RingState::open);
+  parameters.state[0] = internal::RingState::filled;
+  parameters.inset_scale.assign(frame.rings.size(), 1.0);
+  parameters.top_scale.assign(polygons.number_of_vertices(), 1.0);
+  parameters.bottom_scale.assign(polygons.number_of_vertices(), 1.0);
+  const internal::Construction construction = internal::construct(polygons, frame, parameters, 0.1, 0.1);
+  std::vector<double> largest;
+  for (Face t : construction.solid.faces()) {
+    const internal::TriangleOwner& owner = construction.owner[t.idx()];
+    if (owner.ring != 0 || owner.part != internal::Part::top_cap) continue;
+    std::vector<Point> p;
+    for (Vertex v : CGAL::vertices_around_face(construction.solid.halfedge(t), construction.solid))
+      p.push_back(construction.solid.point(v));
+    double degrees = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Vector a = p[(i + 1) % 3] - p[i], b = p[(i + 2) % 3] - p[i];
+      degrees = std::max(
+          degrees, std::acos(a * b / std::sqrt(a.squared_length() * b.squared_length())) * 180 / std::numbers::pi);
+    }
+    largest.push_back(degrees);
+  }
+  return largest;
+}
+
+// Gap faces as the bow tie mesh makes them: an input quad whose edge carries two corners slid
+// from its ends (1/8 of it each), so both are 180 degrees. Least area alone ties between the
+// triangulations of such a planar face and, by rounding, often cuts a sliver ear at a slid corner,
+// whose chord runs along that corner's two edges (on inspired's lattice its offset turned over and
+// the neighbouring faces' caps crossed it). The caps take a triangulation without slivers.
+TEST(Lattice, filled_caps_cut_no_sliver_at_flat_corners) {
+  for (int i = 0; i < 200; ++i) {
+    // A quad turned about z by i degrees, skewed and stretched with i, lifted along a tilted plane.
+    const double turn = i * std::numbers::pi / 180, c = std::cos(turn), s = std::sin(turn);
+    const std::array<std::array<double, 2>, 4> quad{
+        {{0, 0}, {1 + 0.013 * (i % 7), 0.02 * (i % 5)}, {1.1 + 0.01 * (i % 3), 0.9 + 0.017 * (i % 11)}, {-0.05, 1}}};
+    const auto at = [&](double x, double y) {
+      const double scale = 0.3 + 0.07 * (i % 13);
+      const double u = scale * (c * x - s * y), w = scale * (s * x + c * y);
+      return Point(u + 3.1, w - 1.7, 0.3 * u - 0.2 * w + 5);
+    };
+    const auto along = [&](std::size_t a, std::size_t b, double f) {
+      return at(quad[a][0] + f * (quad[b][0] - quad[a][0]), quad[a][1] + f * (quad[b][1] - quad[a][1]));
+    };
+    Mesh gap;
+    const std::vector<Vertex> corners{
+        gap.add_vertex(at(quad[0][0], quad[0][1])), gap.add_vertex(along(0, 1, 1.0 / 8)),
+        gap.add_vertex(along(0, 1, 7.0 / 8)),       gap.add_vertex(at(quad[1][0], quad[1][1])),
+        gap.add_vertex(at(quad[2][0], quad[2][1])), gap.add_vertex(at(quad[3][0], quad[3][1]))};
+    ASSERT_NE(gap.add_face(corners), Mesh::null_face());
+    for (double degrees : top_cap_largest_corners(gap)) EXPECT_LT(degrees, 179.0) << "turn " << i;
+  }
 }
 
 }  // namespace
