@@ -126,43 +126,40 @@ class CornerAdjuster {
     move.scales.push_back(scale);
   }
 
-  // Moves of v a share of the way towards the centre of each of its faces (no scale: the corner
-  // leaves where its attraction put it).
+  template <typename Vertices>
+  Point mean_point(const Vertices& vertices) const {
+    Vector sum(0, 0, 0);
+    std::size_t count = 0;
+    for (Vertex u : vertices) {
+      sum = sum + (mesh_.point(u) - CGAL::ORIGIN);
+      ++count;
+    }
+    return CGAL::ORIGIN + sum / double(count);
+  }
+
+  // A move of v alone, `share` of the way to `target` (no scale: the corner leaves where its
+  // attraction put it).
+  void add_move_towards(std::vector<Move>& moves, Vertex v, const Point& target, double share) const {
+    Move& m = moves.emplace_back();
+    m.vertices.push_back(v);
+    m.points.push_back(mesh_.point(v) + share * (target - mesh_.point(v)));
+    m.scales.push_back(-1);
+  }
+
+  // Moves of v a share of the way towards the centre of each of its faces.
   void add_nudges(std::vector<Move>& moves, Vertex v, double nudge) const {
     if (nudge <= 0 || nudges_[v.idx()] >= options_.max_nudges) return;
-    for (Face f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
-      if (f == Face()) continue;
-      Vector sum(0, 0, 0);
-      std::size_t corners = 0;
-      for (Vertex u : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
-        sum = sum + (mesh_.point(u) - CGAL::ORIGIN);
-        ++corners;
-      }
-      const Point centre = CGAL::ORIGIN + sum / double(corners);
-      Move& m = moves.emplace_back();
-      m.vertices.push_back(v);
-      m.points.push_back(mesh_.point(v) + nudge * (centre - mesh_.point(v)));
-      m.scales.push_back(-1);
-    }
+    for (Face f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_))
+      if (f != Face())
+        add_move_towards(moves, v, mean_point(CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)), nudge);
   }
 
   // Moves of an interior vertex towards the mean of its neighbours, half-way and all the way (the
   // step that untangles a face folded over itself, where no attraction along the input edges does).
   void add_smoothing(std::vector<Move>& moves, Vertex v) const {
     if (mesh_.is_border(v) || nudges_[v.idx()] >= options_.max_nudges) return;
-    Vector sum(0, 0, 0);
-    std::size_t neighbours = 0;
-    for (Vertex u : CGAL::vertices_around_target(mesh_.halfedge(v), mesh_)) {
-      sum = sum + (mesh_.point(u) - CGAL::ORIGIN);
-      ++neighbours;
-    }
-    const Point mean = CGAL::ORIGIN + sum / double(neighbours);
-    for (double share : {0.5, 1.0}) {
-      Move& m = moves.emplace_back();
-      m.vertices.push_back(v);
-      m.points.push_back(mesh_.point(v) + share * (mean - mesh_.point(v)));
-      m.scales.push_back(-1);
-    }
+    const Point mean = mean_point(CGAL::vertices_around_target(mesh_.halfedge(v), mesh_));
+    for (double share : {0.5, 1.0}) add_move_towards(moves, v, mean, share);
   }
 
   // The candidate moves among `vertices`: halve one moved corner's attraction, or all of theirs
