@@ -226,7 +226,7 @@ TEST_P(BowTieGeometryRealMesh, adjustment_keeps_topology_and_lowers_defects) {
   if (bow_ties.number_of_vertices() > 1000) {
     EXPECT_LT(check.folded_vertices.size(), bow_ties.number_of_vertices() / 20);
   }
-  EXPECT_LE(check.overlapping_faces.size(), 2u);
+  EXPECT_LE(check.overlapping_faces.size(), 1u);  // skull's bow tie 1428, on an input fold
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, BowTieGeometryRealMesh,
