@@ -31,8 +31,11 @@ struct CornerAdjustment {
 /// vertex (its attraction halved, at most down to min_scale of it; v:origin_fraction follows); a
 /// corner that stayed at an interior input vertex (beside an unpaired face) moves into one of its
 /// faces, which is the only way to clear a face whose two neighbouring corners slid along collinear
-/// input edges on either side of that vertex (halving both keeps them collinear with it). A move is
-/// kept only when it lowers the defects of every face and fan it changes, summed; nothing moves
+/// input edges on either side of that vertex (halving both keeps them collinear with it). Then a
+/// corner that slid along an interior input edge may move off it towards a face's centre (the same
+/// needle at a border vertex, which moves only border_nudge), and last any interior vertex towards
+/// the mean of its neighbours (untangling a face folded over itself); earlier moves win ties. A move
+/// is kept only when it lowers the defects of every face and fan it changes, summed; nothing moves
 /// where nothing is broken, so regular grids keep the exact geometry of docs/method.md.
 /// \pre `bow_ties` is the unchanged result of build_bow_tie_mesh(quads, ...).
 CornerAdjustment adjust_bow_tie_corners(const Mesh& quads, Mesh& bow_ties, const CornerAdjustmentOptions& options = {});
