@@ -18,8 +18,10 @@ using BowTieUp = std::vector<Halfedge>;
 // Inline (with on_shared_edge and incoming_ccw): the inner loops of the search, the global
 // pairing and the bow tie mesh call them per corner. `M` is the Mesh or a copy of its
 // connectivity with the same accessors (the global pairing's flat arrays).
+// Always inlined: GCC stops inlining it into the global pairing's credit count once that file
+// grows, which costs 8 % of the pairing's instructions.
 template <class M>
-inline Halfedge corner_move(const M& mesh, const BowTieUp& up, Face f, Vertex v) {
+[[gnu::always_inline]] inline Halfedge corner_move(const M& mesh, const BowTieUp& up, Face f, Vertex v) {
   const Halfedge h = up[f.idx()];
   if (h == Halfedge()) return Halfedge();
   const Halfedge shared = mesh.face(h) == f ? h : mesh.opposite(h);

@@ -18,6 +18,9 @@
 // A move is kept only if, counted at the vertices of its region, it improves the counts. Then a
 // simulated annealing over random balls and runs of turned bow ties, which also takes moves that
 // change nothing in the counts (a seam moved sideways) and, early on, some worse ones.
+// The start decides much of the result (the greedy restarts differ by a factor of 2–3 in lost
+// quads, and the kept one is chosen for its paired quads first), so the restarts that internally
+// pair more are searched strictly too, and the best of them, if better, is annealed as well.
 #include "core/extract/internal/global_pairing.h"
 
 #include "core/extract/internal/flat_connectivity.h"
@@ -27,6 +30,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <memory>
 #include <numeric>
 #include <random>
 
@@ -38,6 +42,7 @@ constexpr int ball_radius = 3;                       // in quads, around a lost 
 constexpr std::size_t seeds_per_ball = 4;            // bow ties beside a ball tried (8: 1% more, 1.6x slower)
 constexpr int annealing_max_radius = 4;              // annealing balls have a random radius 1..4
 constexpr double annealing_start_temperature = 1.5;  // in quads: a loss of 1 is taken with p = 0.51 at first
+constexpr std::size_t max_strip = 256;               // quads of a strip walked for a shift
 
 // Which corner of face f (paired, with canonical halfedge h) is its upper opposite-edge corner.
 template <class M>
@@ -96,6 +101,7 @@ class GlobalPairing {
         domain_(mesh.number_of_faces(), -1),
         changed_at_(mesh.number_of_faces(), 0),
         tried_at_(mesh.number_of_faces(), 0),
+        strip_seen_(mesh.number_of_faces(), 0),
         vertex_stamp_(mesh.number_of_vertices(), 0),
         edge_stamp_(mesh.number_of_edges(), 0) {
     for (Face f : mesh.faces()) is_quad_[f.idx()] = mesh.degree(f) == 4;
@@ -115,17 +121,46 @@ class GlobalPairing {
     count_all_credits();
   }
 
-  GlobalPairingStats run(const std::vector<BowTieUp>& proposals, const GlobalPairingOptions& options) {
+  // The strict local search: fusion with each proposal, then the moves until none is kept.
+  void improve_strictly(const std::vector<BowTieUp>& proposals) {
     for (const BowTieUp& proposal : proposals) fuse(proposal);
     descend();
-    if (options.annealing_moves_per_quad > 0) {
-      std::size_t quads = 0;
-      for (char q : is_quad_) quads += q ? 1 : 0;
-      const std::size_t moves = std::min(options.annealing_max_moves, options.annealing_moves_per_quad * quads);
-      anneal(moves, options.seed);
-      descend();
-    }
-    return stats_;
+  }
+
+  // The annealing from the current pairing, then the strict moves once more.
+  void anneal_and_descend(const GlobalPairingOptions& options) {
+    if (options.annealing_moves_per_quad == 0) return;
+    std::size_t quads = 0;
+    for (char q : is_quad_) quads += q ? 1 : 0;
+    anneal(std::min(options.annealing_max_moves, options.annealing_moves_per_quad * quads), options.seed);
+    descend();
+    // Whole runs of a strip shifted: rarely better at the end, and as costly as the other moves
+    // in every pass, so tried once (and the other moves again where that changed something).
+    const std::size_t accepted = stats_.accepted_moves;
+    strip_moves();
+    if (stats_.accepted_moves != accepted) descend();
+  }
+
+  const GlobalPairingStats& stats() const { return stats_; }
+  long paired_quads() const {
+    long paired = 0;
+    for (Face f : surface_.faces()) paired += this->paired(f) ? 1 : 0;
+    return paired;
+  }
+  long internally_paired_quads() const { return std::accumulate(credit_.begin(), credit_.end(), 0L); }
+  // Those of another pairing of the same mesh (through the Mesh: a second caller of the flat
+  // connectivity's instance makes GCC stop inlining corner_move into it, 8 % more instructions).
+  long internally_paired_quads_of(const BowTieUp& other) const {
+    long credited = 0;
+    for (Vertex v : surface_.vertices())
+      if (may_carry_[v.idx()]) credited += credit_from_corners(surface_, other, v, corners_at(v));
+    return credited;
+  }
+  // Whether this search's pairing is better than that of `other`: more internally paired quads,
+  // or as many and more paired ones.
+  bool better_than(const GlobalPairing& other) const {
+    const long inner = internally_paired_quads(), other_inner = other.internally_paired_quads();
+    return inner > other_inner || (inner == other_inner && paired_quads() > other.paired_quads());
   }
 
  private:
@@ -139,7 +174,7 @@ class GlobalPairing {
     const Halfedge o = mesh_.opposite(h);
     return mesh_.is_border(o) ? Face() : mesh_.face(o);
   }
-  bool can_pair_in_region(Halfedge h) const {
+  [[gnu::always_inline]] bool can_pair_in_region(Halfedge h) const {
     if (h == Halfedge() || mesh_.is_border(h) || mesh_.is_border(mesh_.opposite(h))) return false;
     const Face q = mesh_.face(h), r = mesh_.face(mesh_.opposite(h));
     return q != r && in_region_[q.idx()] && in_region_[r.idx()] && is_quad_[q.idx()] && is_quad_[r.idx()] &&
@@ -391,6 +426,115 @@ class GlobalPairing {
     }
   }
 
+  // The quad strip through f across its halfedge k (a chain of quads, each left by the edge
+  // opposite the one it was entered by), both ways until a border, a non-quad or a quad met
+  // before, at most max_strip quads: strip_ in order, crossing_[i] the halfedge of strip_[i]
+  // towards strip_[i + 1]. Returns the position of f in it.
+  std::size_t walk_strip(Face f, Halfedge k) {
+    ++strip_stamp_;
+    strip_seen_[f.idx()] = strip_stamp_;
+    auto walk = [this](Halfedge h, std::vector<Face>& faces, std::vector<Halfedge>& entered, std::size_t most) {
+      faces.clear();
+      entered.clear();
+      while (faces.size() < most) {
+        const Halfedge o = mesh_.opposite(h);
+        const Face n = mesh_.face(o);
+        if (n == Face() || !is_quad_[n.idx()] || strip_seen_[n.idx()] == strip_stamp_) break;
+        strip_seen_[n.idx()] = strip_stamp_;
+        faces.push_back(n);
+        entered.push_back(o);
+        h = mesh_.next(mesh_.next(o));
+      }
+    };
+    walk(mesh_.next(mesh_.next(k)), back_, back_entered_, max_strip / 2);
+    strip_.assign(back_.rbegin(), back_.rend());
+    crossing_.assign(back_entered_.rbegin(), back_entered_.rend());  // entered from the next one
+    const std::size_t at = strip_.size();
+    strip_.push_back(f);
+    crossing_.push_back(k);
+    walk(k, back_, back_entered_, max_strip - strip_.size());
+    for (std::size_t i = 0; i < back_.size(); ++i) {
+      strip_.push_back(back_[i]);
+      crossing_.push_back(mesh_.next(mesh_.next(back_entered_[i])));
+    }
+    return at;
+  }
+
+  // Whether strip_[i] is unpaired or paired with its neighbour in the strip.
+  bool along_strip(std::size_t i) const {
+    const Halfedge u = up_[strip_[i].idx()];
+    if (u == Halfedge()) return true;
+    const Edge e = mesh_.edge(u);
+    return (i + 1 < strip_.size() && mesh_.edge(crossing_[i]) == e) || (i > 0 && mesh_.edge(crossing_[i - 1]) == e);
+  }
+
+  // The bow tie on the edge of c, oriented as most bow ties next to it up and down its stripe.
+  Halfedge oriented(Halfedge c) const {
+    auto continued = [this](Halfedge h) {
+      int n = 0;
+      for (Halfedge w : {step_up(mesh_, h), step_down(mesh_, h)})
+        if (w != Halfedge() && !mesh_.is_border(w) && up_[mesh_.face(w).idx()] == w) ++n;
+      return n;
+    };
+    const Halfedge o = mesh_.opposite(c);
+    return continued(o) > continued(c) ? o : c;
+  }
+
+  // Shifts by one quad the bow ties on `strips` parallel quad strips, the first through f across
+  // its halfedge k, the others beside it (on the side of next(k), or of prev(k)): on each, the
+  // run of quads around the start that are unpaired or paired along the strip is paired along it
+  // in the other phase, then what is left as the greedy's second pass does. Leaves the region
+  // set and `saved_` holding its old pairing; false (nothing changed, no region) if there is
+  // nothing to shift.
+  bool shift_strips(Face f, Halfedge k, int strips, bool on_next_side) {
+    new_pairs_.clear();
+    for (int s = 0; s < strips; ++s) {
+      if (s > 0) {
+        const Halfedge side = mesh_.opposite(on_next_side ? mesh_.next(k) : mesh_.prev(k));
+        if (mesh_.is_border(side) || !is_quad_[mesh_.face(side).idx()]) break;
+        f = mesh_.face(side);
+        k = on_next_side ? mesh_.next(side) : mesh_.prev(side);
+      }
+      const std::size_t at = walk_strip(f, k);
+      if (!along_strip(at)) break;
+      std::size_t first = at, last = at;
+      while (first > 0 && along_strip(first - 1)) --first;
+      while (last + 1 < strip_.size() && along_strip(last + 1)) ++last;
+      // The phase now: that of the bow tie nearest the start.
+      std::size_t phase = first + 1;
+      for (std::size_t d = 0; d <= last - first && phase > first; ++d) {
+        if (at + d < last && present(crossing_[at + d]))
+          phase = first + (at + d - first) % 2;
+        else if (at >= first + d && at - d < last && present(crossing_[at - d]))
+          phase = first + (at - d - first) % 2;
+      }
+      for (std::size_t i = phase == first ? first + 1 : first; i < last; i += 2) new_pairs_.push_back(crossing_[i]);
+      for (std::size_t i = first; i <= last; ++i) add_to_region(strip_[i]);
+    }
+    if (new_pairs_.empty()) {
+      clear_region();
+      return false;
+    }
+    save_region();
+    for (Face g : region_) up_[g.idx()] = Halfedge();
+    for (Halfedge c : new_pairs_)
+      if (can_pair_in_region(c)) pair(oriented(c));
+    pair_leftovers();
+    return true;
+  }
+
+  // The strips through each lost quad, both ways, shifted one, two or three side by side.
+  void strip_moves() {
+    constexpr std::pair<int, bool> bands[] = {{1, true}};
+    for (Face center : surface_.faces())
+      for (Halfedge k : {mesh_.halfedge(center), mesh_.next(mesh_.halfedge(center))})
+        for (const auto& [strips, on_next_side] : bands) {
+          if (!lost(center) || !shift_strips(center, k, strips, on_next_side)) continue;
+          keep_if_better();
+          clear_region();
+        }
+  }
+
   // Strict improvements until none is found (or the cap).
   void descend() {
     for (int pass = 0; pass < max_passes; ++pass) {
@@ -606,6 +750,10 @@ class GlobalPairing {
   std::vector<std::pair<Vertex, signed char>> recounted_;  // credits a move changed, until it is kept
   std::vector<std::size_t> changed_at_, tried_at_;         // move counter when a face changed / a ball was tried
   std::size_t move_ = 0;
+  std::vector<Face> strip_, back_;  // walk_strip's strip, and one side of it while walking
+  std::vector<Halfedge> crossing_, back_entered_, new_pairs_;
+  std::vector<unsigned> strip_seen_;  // per face, strip_stamp_ when walk_strip met it
+  unsigned strip_stamp_ = 0;
   std::vector<unsigned> vertex_stamp_, edge_stamp_;
   unsigned stamp_ = 0;
 };
@@ -621,7 +769,59 @@ int internal_bow_tie_credit(const Mesh& mesh, const BowTieUp& up, Vertex v, std:
 
 GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals,
                                             const GlobalPairingOptions& options) {
-  return GlobalPairing(mesh, up).run(proposals, options);
+  // A start: a pairing and the search that improves it in place.
+  struct Start {
+    explicit Start(const Mesh& mesh, BowTieUp pairing)
+        : up(std::move(pairing)), search(std::make_unique<GlobalPairing>(mesh, up)) {}
+    BowTieUp up;
+    std::unique_ptr<GlobalPairing> search;
+  };
+  GlobalPairingStats stats;
+  auto add_stats = [&stats](const GlobalPairingStats& now, const GlobalPairingStats& before) {
+    stats.passes += now.passes - before.passes;
+    stats.tried_moves += now.tried_moves - before.tried_moves;
+    stats.accepted_moves += now.accepted_moves - before.accepted_moves;
+  };
+  auto first = std::make_unique<Start>(mesh, up);
+  const long floor_paired = first->search->paired_quads(), floor_inner = first->search->internally_paired_quads();
+  // Other starts: the proposals that internally pair more quads than `up` (which was chosen for
+  // its paired quads first), the most first, distinct.
+  std::vector<std::pair<long, std::size_t>> ranked;  // (-internally paired quads, proposal)
+  if (options.starts > 1)
+    for (std::size_t i = 0; i < proposals.size(); ++i)
+      if (const long inner = first->search->internally_paired_quads_of(proposals[i]); inner > floor_inner)
+        ranked.emplace_back(-inner, i);
+  std::sort(ranked.begin(), ranked.end());
+  first->search->improve_strictly(proposals);
+  add_stats(first->search->stats(), {});
+
+  // The strict search from each other start, without the fusion (which would pull it towards the
+  // restarts, `up` among them); the best one that keeps both counts of `up` is kept if it does
+  // better than the first start's.
+  std::unique_ptr<Start> other;
+  std::vector<std::size_t> taken;
+  for (const auto& [minus_inner, i] : ranked) {
+    if (taken.size() + 1 >= options.starts) break;
+    if (std::any_of(taken.begin(), taken.end(), [&](std::size_t j) { return proposals[j] == proposals[i]; })) continue;
+    taken.push_back(i);
+    auto start = std::make_unique<Start>(mesh, proposals[i]);
+    start->search->improve_strictly({});
+    add_stats(start->search->stats(), {});
+    if (start->search->paired_quads() < floor_paired || start->search->internally_paired_quads() < floor_inner)
+      continue;
+    if (start->search->better_than(*first->search) && (!other || start->search->better_than(*other->search)))
+      other = std::move(start);
+  }
+  // Both anneal, the first start exactly as it would alone: the result is never below that.
+  for (Start* start : {first.get(), other.get()}) {
+    if (start == nullptr) continue;
+    const GlobalPairingStats before = start->search->stats();
+    start->search->anneal_and_descend(options);
+    add_stats(start->search->stats(), before);
+  }
+  if (other && other->search->better_than(*first->search)) first.swap(other);
+  up = std::move(first->up);
+  return stats;
 }
 
 }  // namespace auxmesh::internal

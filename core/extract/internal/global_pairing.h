@@ -22,6 +22,9 @@ struct GlobalPairingOptions {
   std::uint64_t seed = 1;                     // seeds the annealing: same seed, same result
   std::size_t annealing_moves_per_quad = 20;  // 0: strict local search alone
   std::size_t annealing_max_moves = 200'000;  // cap for large meshes (about 2–4 s of moves)
+  // Strict searches: from `up`, and from up to starts − 1 proposals that internally pair more
+  // quads than `up` (1: from `up` alone).
+  std::size_t starts = 4;
 };
 
 // Improves `up`, a pairing of `mesh`, in place. A move replaces the pairing on a region: by that
@@ -32,7 +35,11 @@ struct GlobalPairingOptions {
 // and paired quads do not decrease (or paired increase and internally paired do not decrease),
 // so neither count can fall below the starting pairing's. Then (options.annealing_moves_per_quad
 // > 0) a simulated annealing over the same kinds of moves, keeping the best pairing it meets, and
-// the strict moves again. Deterministic: the same input and seed give the same output.
+// the strict moves again. The proposals that internally pair more quads than `up` are also
+// started from (options.starts), with the strict moves but no fusion; the best of them that is better
+// than `up`'s strict result and keeps both of `up`'s counts is annealed too, and the better of
+// the two results is kept, so the result is never below that of `up` alone (starts = 1).
+// Deterministic: the same input and seed give the same output.
 // \pre `up` and the proposals pair only edge-adjacent quads of `mesh`, the same halfedge on both faces.
 GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals,
                                             const GlobalPairingOptions& options = {});

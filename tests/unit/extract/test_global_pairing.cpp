@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace auxmesh {
@@ -40,6 +41,15 @@ void expect_global_not_below_greedy(const Mesh& quads, std::uint64_t seed) {
   EXPECT_EQ(global.greedy_internally_paired_quads, greedy.internally_paired_quads);
   EXPECT_GE(global.internally_paired_upper_bound, global.internally_paired_quads);
   EXPECT_EQ(global.internally_paired_upper_bound, greedy.internally_paired_upper_bound);
+}
+
+// The paired and the internally paired quads of a pairing, counted as the results are.
+std::pair<std::size_t, std::size_t> paired_and_internally_paired(const Mesh& quads, const internal::BowTieUp& up) {
+  std::size_t paired = 0, inner = 0;
+  for (Face f : quads.faces()) paired += up[f.idx()] != Halfedge() ? 1 : 0;
+  for (const auto& site : internal::find_internal_bow_tie_sites(quads, up))
+    for (Face f : site.below) inner += f != Face() ? 1 : 0;
+  return {paired, inner};
 }
 
 // The paper's Table 2 stays as it was: goblet 896 / 896 / 896, vase 2784 / 2784 / 2752, and on
@@ -167,13 +177,7 @@ TEST(GlobalPairingAnnealing, never_below_the_strict_search_and_deterministic) {
     internal::improve_pairing_globally(quads, up, {}, {.seed = seed, .annealing_moves_per_quad = moves_per_quad});
     return up;
   };
-  const auto counts = [&](const internal::BowTieUp& up) {
-    std::size_t paired = 0, inner = 0;
-    for (Face f : quads.faces()) paired += up[f.idx()] != Halfedge() ? 1 : 0;
-    for (const auto& site : internal::find_internal_bow_tie_sites(quads, up))
-      for (Face f : site.below) inner += f != Face() ? 1 : 0;
-    return std::pair{paired, inner};
-  };
+  const auto counts = [&](const internal::BowTieUp& up) { return paired_and_internally_paired(quads, up); };
   const auto strict = counts(improved(0, 1));
   for (std::uint64_t seed : {1u, 3u}) {
     const internal::BowTieUp a = improved(20, seed);
@@ -184,17 +188,69 @@ TEST(GlobalPairingAnnealing, never_below_the_strict_search_and_deterministic) {
   }
 }
 
+// More starts (GlobalPairingOptions::starts): the strict search also from the proposals that
+// internally pair more quads than the start, the best of them annealed too. Never below the
+// start alone (which anneals exactly as before), never below the start's counts, deterministic.
+// On hand_lowres_quadriflow the greedy search's single restarts differ by a factor of 2 in lost
+// quads, so that another start is taken there.
+TEST(GlobalPairingStarts, never_below_one_start_and_deterministic) {
+  AUXMESH_SHARED_FILE_OR_SKIP(file, "hand_lowres_quadriflow.obj");
+  Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string());
+  // (internally paired, paired): compared in this order.
+  const auto counts = [&](const internal::BowTieUp& up) {
+    const auto [paired, inner] = paired_and_internally_paired(quads, up);
+    return std::pair{inner, paired};
+  };
+  // Single greedy restarts as proposals; the start is the one with the most paired quads.
+  std::vector<internal::BowTieUp> proposals;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    PairingOptions options;
+    options.method = PairingMethod::greedy;
+    options.restarts = 1;
+    options.seed = seed;
+    const Pairing greedy = find_bow_tie_pairing(quads, options);
+    proposals.emplace_back(quads.number_of_faces());
+    for (Face f : quads.faces()) proposals.back()[f.idx()] = greedy.up(f);
+  }
+  std::size_t first = 0;
+  for (std::size_t i = 1; i < proposals.size(); ++i)
+    if (counts(proposals[i]).second > counts(proposals[first]).second) first = i;
+  const auto start = counts(proposals[first]);
+  bool other_start_better = false;
+  for (const internal::BowTieUp& proposal : proposals) other_start_better |= counts(proposal).first > start.first;
+  EXPECT_TRUE(other_start_better) << "the test needs a proposal better than the start";
+  const auto improved = [&](std::size_t starts, std::uint64_t seed) {
+    internal::BowTieUp up = proposals[first];
+    internal::improve_pairing_globally(quads, up, proposals,
+                                       {.seed = seed, .annealing_moves_per_quad = 2, .starts = starts});
+    return up;
+  };
+  for (std::uint64_t seed : {1u, 7u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const internal::BowTieUp one = improved(1, seed), four = improved(4, seed);
+    const auto a = counts(one), b = counts(four);
+    EXPECT_GE(a.first, start.first);
+    EXPECT_GE(a.second, start.second);
+    EXPECT_GE(b.first, start.first);
+    EXPECT_GE(b.second, start.second);
+    EXPECT_TRUE(b.first > a.first || (b.first == a.first && b.second >= a.second))
+        << "four starts " << b.first << " / " << b.second << ", one " << a.first << " / " << a.second;
+    EXPECT_EQ(four, improved(4, seed));
+  }
+}
+
 // The improvement measured on the manifest's quad meshes (docs/performance.md, default seed):
 // quads not internally paired, at most this many with the global pairing (measured, plus a
-// margin), against greedy's. Skull is the one where the lost quads are halved.
+// margin), against greedy's. Skull and hand are halved (hand since the global pairing also
+// starts from other restarts).
 TEST(GlobalPairingAnnealing, lost_quads_on_real_meshes) {
   struct Row {
     const char* file;
-    std::size_t greedy_lost, global_lost_at_most;  // measured global: 428, 325, 362, 490, 327
+    std::size_t greedy_lost, global_lost_at_most;  // measured global: 428, 325, 272, 490, 327, 368
   };
   for (const Row& row : {Row{"skull_low_resolution_quadriflow.obj", 952, 476}, Row{"blub_quadrangulated.obj", 564, 360},
-                         Row{"hand_lowres_quadriflow.obj", 663, 400}, Row{"horse_quad.obj", 752, 520},
-                         Row{"bunny_quadriflow.obj", 471, 350}}) {
+                         Row{"hand_lowres_quadriflow.obj", 663, 331}, Row{"horse_quad.obj", 752, 520},
+                         Row{"bunny_quadriflow.obj", 471, 350}, Row{"koala_low_resolution_quadriflow.obj", 743, 400}}) {
     SCOPED_TRACE(row.file);
     AUXMESH_SHARED_FILE_OR_SKIP(file, row.file);
     const Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string());
