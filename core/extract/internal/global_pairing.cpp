@@ -18,9 +18,11 @@
 // A move is kept only if, counted at the vertices of its region, it improves the counts. Then a
 // simulated annealing over random balls and runs of turned bow ties, which also takes moves that
 // change nothing in the counts (a seam moved sideways) and, early on, some worse ones.
+// Then, once, whole runs of quad strips shifted by one quad (a seam moved by a row at once).
 // The start decides much of the result (the greedy restarts differ by a factor of 2–3 in lost
-// quads, and the kept one is chosen for its paired quads first), so the restarts that internally
-// pair more are searched strictly too, and the best of them, if better, is annealed as well.
+// quads, and the kept one is chosen for its paired quads first): with options.starts > 1 the
+// restarts that internally pair more are searched strictly too, and the best of them, if
+// better, is annealed as well.
 #include "core/extract/internal/global_pairing.h"
 
 #include "core/extract/internal/flat_connectivity.h"

@@ -23,8 +23,8 @@ struct GlobalPairingOptions {
   std::size_t annealing_moves_per_quad = 20;  // 0: strict local search alone
   std::size_t annealing_max_moves = 200'000;  // cap for large meshes (about 2–4 s of moves)
   // Strict searches: from `up`, and from up to starts − 1 proposals that internally pair more
-  // quads than `up` (1: from `up` alone).
-  std::size_t starts = 4;
+  // quads than `up` (1: from `up` alone). PairingOptions::global_starts.
+  std::size_t starts = 1;
 };
 
 // Improves `up`, a pairing of `mesh`, in place. A move replaces the pairing on a region: by that
