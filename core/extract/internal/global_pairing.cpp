@@ -802,7 +802,8 @@ GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, cons
   // better than the first start's.
   std::unique_ptr<Start> other;
   std::vector<std::size_t> taken;
-  for (const auto& [minus_inner, i] : ranked) {
+  for (const auto& entry : ranked) {
+    const std::size_t i = entry.second;  // not a structured binding: clang 14 cannot capture one
     if (taken.size() + 1 >= options.starts) break;
     if (std::any_of(taken.begin(), taken.end(), [&](std::size_t j) { return proposals[j] == proposals[i]; })) continue;
     taken.push_back(i);
