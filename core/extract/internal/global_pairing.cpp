@@ -136,8 +136,9 @@ class GlobalPairing {
     for (char q : is_quad_) quads += q ? 1 : 0;
     anneal(std::min(options.annealing_max_moves, options.annealing_moves_per_quad * quads), options.seed);
     descend();
-    // Whole runs of a strip shifted: rarely better at the end, and as costly as the other moves
-    // in every pass, so tried once (and the other moves again where that changed something).
+    // Whole runs of a strip shifted, once: in every pass they changed the search's path without
+    // doing better, at the end they still find a little (docs/performance.md). The other moves
+    // again where that changed something.
     const std::size_t accepted = stats_.accepted_moves;
     strip_moves();
     if (stats_.accepted_moves != accepted) descend();
