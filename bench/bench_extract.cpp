@@ -3,6 +3,7 @@
 // alone, greedy against global, on the real meshes and on a real mesh refined 1 to 4 times.
 //   ./build/auxmesh_bench --benchmark_filter=Extract
 //   ./build/auxmesh_bench --benchmark_filter=Pairing
+#include "core/extract/check_bow_tie_geometry.h"
 #include "core/extract/extract_bow_ties.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/models.h"
@@ -47,6 +48,29 @@ void BM_ExtractBowTieMesh(benchmark::State& state) {
   report_per_quad(state, quads.number_of_faces());
 }
 BENCHMARK(BM_ExtractBowTieMesh)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+
+// The geometry check of a paired grid's bow tie mesh: every face's and fan's defects, as
+// adjust_bow_tie_corners counts them before it moves anything (range(1) = 0), or the whole check
+// with its lists, as the report of `extract` takes them (range(1) = 1).
+void BM_CheckBowTieGeometry(benchmark::State& state) {
+  const int side = 2 * int(std::lround(std::sqrt(double(state.range(0))) / 2));
+  const Mesh quads = make_torus(side, side);
+  PairingOptions options;
+  options.restarts = 1;
+  const Mesh bow_ties = build_bow_tie_mesh(quads, find_bow_tie_pairing(quads, options));
+  for (auto _ : state) {
+    if (state.range(1) == 0) {
+      std::size_t defects = 0;
+      for (Face f : bow_ties.faces()) defects += face_defects(bow_ties, f);
+      for (Vertex v : bow_ties.vertices()) defects += vertex_defects(bow_ties, v);
+      benchmark::DoNotOptimize(defects);
+    } else {
+      benchmark::DoNotOptimize(check_bow_tie_geometry(bow_ties));
+    }
+  }
+  report_per_quad(state, quads.number_of_faces());
+}
+BENCHMARK(BM_CheckBowTieGeometry)->ArgsProduct({{10000, 1000000}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 // The whole extraction with the default 16 restarts, on the shared real meshes.
 void BM_ExtractRealMesh(benchmark::State& state, const std::string& name) {
