@@ -1,6 +1,7 @@
 #include "core/extract/internal/face_adder.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace auxmesh::internal {
 namespace {
@@ -120,6 +121,125 @@ Face FaceAdder::add(Mesh& g, const std::vector<Vertex>& vertices) {
   for (const auto& [a, b] : next_cache_) g.set_next(a, b);
   for (Vertex v : vertices) prefer_border_halfedge(g, v);
   return f;
+}
+
+namespace {
+
+// Whether a face's corners repeat (as FaceAdder::add tests before adding it).
+bool repeats_a_corner(const std::uint32_t* first, const std::uint32_t* last) {
+  const std::size_t n = std::size_t(last - first);
+  if (n <= 16) {
+    for (std::size_t i = 1; i < n; ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (first[i] == first[j]) return true;
+    return false;
+  }
+  std::vector<std::uint32_t> sorted(first, last);
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
+}  // namespace
+
+// What adding the faces one by one leaves, where the result is a 2-manifold mesh:
+//  - edges in the order their first side comes (face by face, side by side), each edge's first
+//    halfedge along that side; every face's halfedge its side from its last corner to its first;
+//  - a border halfedge into v followed by the border halfedge out of v (there is one);
+//  - a border vertex's halfedge its border halfedge in (where every add_face leaves it), an
+//    interior vertex's the side into it of the last face at it: that face closed its fan, and
+//    before it the vertex's halfedge was the border halfedge that became that side.
+// Written straight into the mesh's arrays, sized once; besides them, one list link per edge.
+bool add_faces_in_one_pass(Mesh& mesh, const std::vector<std::uint32_t>& corners,
+                           const std::vector<std::uint32_t>& starts, std::size_t edge_count) {
+  using Index = std::uint32_t;
+  constexpr Index none = std::numeric_limits<Index>::max();
+  const std::size_t vertex_count = mesh.num_vertices(), face_count = starts.empty() ? 0 : starts.size() - 1;
+  if (mesh.num_halfedges() != 0 || mesh.num_faces() != 0 || edge_count >= none / 2) return false;
+  for (std::size_t f = 0; f < face_count; ++f) {
+    if (starts[f + 1] - starts[f] < 3 || repeats_a_corner(&corners[starts[f]], &corners[starts[f + 1]])) return false;
+    for (std::size_t s = starts[f]; s < starts[f + 1]; ++s)
+      if (corners[s] >= vertex_count) return false;
+  }
+  mesh.resize(Mesh::size_type(vertex_count), Mesh::size_type(edge_count), Mesh::size_type(face_count));
+  auto fail = [&] {  // back to the vertices alone
+    mesh.resize(Mesh::size_type(vertex_count), 0, 0);
+    for (Vertex v : mesh.vertices()) mesh.set_halfedge(v, Halfedge());
+    return false;
+  };
+  // The edges at each vertex where it is the lower end, as a list: first_edge[v], next_edge[e].
+  std::vector<Index> first_edge(vertex_count, none), next_edge(edge_count);
+  Index used = 0;
+  for (std::size_t f = 0; f < face_count; ++f) {
+    const Face face{Mesh::size_type(f)};
+    Halfedge first, previous;
+    for (std::size_t s = starts[f]; s < starts[f + 1]; ++s) {
+      const Index u = corners[s], w = corners[s + 1 == starts[f + 1] ? starts[f] : s + 1];
+      const Index low = std::min(u, w), high = std::max(u, w);
+      Index e = first_edge[low];
+      while (e != none) {
+        const Halfedge h(2 * e);  // its ends: target(h) and target(opposite(h)), one of them `low`
+        if ((mesh.target(h).idx() == low ? mesh.target(mesh.opposite(h)) : mesh.target(h)).idx() == high) break;
+        e = next_edge[e];
+      }
+      Halfedge h;
+      if (e == none) {  // a new edge, along this side
+        if (used == edge_count) return fail();
+        e = used++;
+        next_edge[e] = first_edge[low];
+        first_edge[low] = e;
+        h = Halfedge(2 * e);
+        mesh.set_target(h, Vertex(w));
+        mesh.set_target(mesh.opposite(h), Vertex(u));
+      } else {  // the edge's second side, against its first
+        h = Halfedge(2 * e + 1);
+        if (mesh.target(h).idx() != w || mesh.face(h) != Face()) return fail();  // two faces on one side
+      }
+      mesh.set_face(h, face);
+      if (previous == Halfedge()) {
+        first = h;
+      } else {
+        mesh.set_next(previous, h);
+      }
+      previous = h;
+      mesh.set_halfedge(Vertex(w), h);  // the last face's side into w
+    }
+    mesh.set_next(previous, first);
+    mesh.set_halfedge(face, previous);  // from the last corner to the first
+  }
+  if (used != edge_count) return fail();
+  // The border: at each vertex at most one border halfedge out (border_out, in first_edge's
+  // room) and one in (becomes the vertex's halfedge), linked.
+  std::vector<Index>& border_out = first_edge;
+  std::fill(border_out.begin(), border_out.end(), none);
+  const std::size_t halfedge_count = 2 * std::size_t(edge_count);
+  for (std::size_t k = 0; k < halfedge_count; ++k) {
+    const Halfedge b{Mesh::size_type(k)};
+    if (mesh.face(b) != Face()) continue;
+    Index& out = border_out[mesh.target(mesh.opposite(b)).idx()];
+    if (out != none) return fail();  // two fans meet at a vertex
+    out = Index(k);
+  }
+  for (std::size_t k = 0; k < halfedge_count; ++k) {
+    const Halfedge b{Mesh::size_type(k)};
+    if (mesh.face(b) != Face()) continue;
+    const Vertex v = mesh.target(b);
+    if (border_out[v.idx()] == none || mesh.face(mesh.halfedge(v)) == Face()) return fail();  // (two in)
+    mesh.set_halfedge(v, b);
+    mesh.set_next(b, Halfedge(border_out[v.idx()]));
+  }
+  // Each vertex's faces one fan: around every vertex from its halfedge, every halfedge is met.
+  std::size_t met = 0;
+  for (Vertex v : mesh.vertices()) {
+    const Halfedge start = mesh.halfedge(v);
+    if (start == Halfedge()) continue;  // isolated
+    Halfedge h = start;
+    do {
+      h = mesh.opposite(mesh.next(h));
+      if (++met > halfedge_count) return fail();
+    } while (h != start);
+  }
+  if (met != halfedge_count) return fail();  // a vertex with more than one fan (one of them closed)
+  return true;
 }
 
 }  // namespace auxmesh::internal

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <unordered_map>
@@ -167,7 +168,18 @@ void absorb_degenerate_gaps(std::vector<KeyPolygon>& polygons, const std::functi
 
 namespace auxmesh::internal {
 
-Mesh assemble_key_polygons(const std::vector<KeyPolygon>& polygons, std::size_t key_count,
+namespace {
+
+void check_euler_characteristic(const Mesh& out, long euler_characteristic) {
+  const long chi_out = long(out.number_of_vertices()) - long(out.number_of_edges()) + long(out.number_of_faces());
+  if (chi_out != euler_characteristic)
+    throw TopologyError("bow tie mesh: Euler characteristic " + std::to_string(chi_out) + " differs from the input's " +
+                        std::to_string(euler_characteristic));
+}
+
+// Face by face with FaceAdder: where the polygons do not make a 2-manifold mesh, which face is
+// refused (and the error) is what adding them in order says.
+Mesh assemble_face_by_face(const std::vector<KeyPolygon>& polygons, std::size_t key_count,
                            const std::function<Point(Key)>& position, const std::function<KeyOrigin(Key)>& origin,
                            long euler_characteristic, long* failed) {
   Mesh out;
@@ -210,10 +222,64 @@ Mesh assemble_key_polygons(const std::vector<KeyPolygon>& polygons, std::size_t 
                           " would make the mesh non-manifold");
     kind[f] = p.kind;
   }
-  const long chi_out = long(out.number_of_vertices()) - long(out.number_of_edges()) + long(out.number_of_faces());
-  if (chi_out != euler_characteristic)
-    throw TopologyError("bow tie mesh: Euler characteristic " + std::to_string(chi_out) + " differs from the input's " +
-                        std::to_string(euler_characteristic));
+  check_euler_characteristic(out, euler_characteristic);
+  return out;
+}
+
+}  // namespace
+
+Mesh assemble_key_polygons(const std::vector<KeyPolygon>& polygons, std::size_t key_count,
+                           const std::function<Point(Key)>& position, const std::function<KeyOrigin(Key)>& origin,
+                           long euler_characteristic, long* failed) {
+  // Vertices in the order their keys first come (as face by face), the alive polygons' corners
+  // as one array, then the mesh written in one pass.
+  constexpr std::uint32_t unused = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> vertex_of(key_count, unused), corners, starts;
+  std::vector<Key> key_of_vertex;
+  std::vector<FaceKind> kinds;
+  std::size_t corner_count = 0, face_count = 0;
+  for (const KeyPolygon& p : polygons) {
+    face_count += p.alive ? 1 : 0;
+    corner_count += p.alive ? p.keys.size() : 0;
+  }
+  corners.reserve(corner_count);
+  starts.reserve(face_count + 1);
+  kinds.reserve(face_count);
+  key_of_vertex.reserve(corner_count / 3 + 16);  // degree 3 or more, nearly always
+  for (const KeyPolygon& p : polygons) {
+    if (!p.alive) continue;
+    starts.push_back(std::uint32_t(corners.size()));
+    kinds.push_back(p.kind);
+    for (Key key : p.keys) {
+      std::uint32_t& v = vertex_of[key];
+      if (v == unused) {
+        v = std::uint32_t(key_of_vertex.size());
+        key_of_vertex.push_back(key);
+      }
+      corners.push_back(v);
+    }
+  }
+  starts.push_back(std::uint32_t(corners.size()));
+  Mesh out;
+  auto kind = out.add_property_map<Face, FaceKind>(prop::face_kind, FaceKind::gap).first;
+  auto origin_vertex = out.add_property_map<Vertex, Vertex>(prop::origin_vertex).first;
+  auto origin_halfedge = out.add_property_map<Vertex, Halfedge>(prop::origin_halfedge).first;
+  auto origin_fraction = out.add_property_map<Vertex, double>(prop::origin_fraction, 0.0).first;
+  out.resize(Mesh::size_type(key_of_vertex.size()), 0, 0);
+  for (Vertex v : out.vertices()) {
+    const Key key = key_of_vertex[v.idx()];
+    out.point(v) = position(key);
+    const KeyOrigin o = origin(key);
+    origin_vertex[v] = o.vertex;
+    origin_halfedge[v] = o.along;
+    origin_fraction[v] = o.fraction;
+  }
+  // As many edges as the Euler characteristic allows (else the one pass fails, and face by face tells why).
+  const long edges = long(key_of_vertex.size()) + long(kinds.size()) - euler_characteristic;
+  if (edges < 0 || !add_faces_in_one_pass(out, corners, starts, std::size_t(edges)))
+    return assemble_face_by_face(polygons, key_count, position, origin, euler_characteristic, failed);
+  for (Face f : out.faces()) kind[f] = kinds[f.idx()];
+  check_euler_characteristic(out, euler_characteristic);
   return out;
 }
 

@@ -1,7 +1,8 @@
-// FaceAdder against Surface_mesh::add_face: the same mesh, array for array (every halfedge's next,
-// target and face, every vertex's and face's halfedge), for the bow tie meshes of models, random
-// quad meshes and the shared meshes, for faces added in shuffled orders (which makes add_face
-// re-link patches around vertices), and for faces that cannot be added.
+// FaceAdder and add_faces_in_one_pass against Surface_mesh::add_face: the same mesh, array for
+// array (every halfedge's next, prev, target and face, every vertex's and face's halfedge), for the
+// bow tie meshes of models, random quad meshes and the shared meshes, for faces added in shuffled
+// orders (which makes add_face re-link patches around vertices), and for faces that cannot be
+// added (the one pass refuses the whole set there).
 #include "core/extract/extract_bow_ties.h"
 #include "core/extract/internal/face_adder.h"
 
@@ -32,6 +33,58 @@ Polygons polygons_of(const Mesh& mesh) {
   return polygons;
 }
 
+// The same arrays, halfedge for halfedge.
+void expect_same_arrays(const Mesh& expected, const Mesh& actual, const std::string& what) {
+  ASSERT_EQ(expected.num_vertices(), actual.num_vertices()) << what;
+  ASSERT_EQ(expected.num_halfedges(), actual.num_halfedges()) << what;
+  ASSERT_EQ(expected.num_faces(), actual.num_faces()) << what;
+  for (Halfedge h : expected.halfedges()) {
+    ASSERT_EQ(expected.next(h), actual.next(h)) << what << ", halfedge " << h.idx();
+    ASSERT_EQ(expected.prev(h), actual.prev(h)) << what << ", halfedge " << h.idx();
+    ASSERT_EQ(expected.target(h), actual.target(h)) << what << ", halfedge " << h.idx();
+    ASSERT_EQ(expected.face(h), actual.face(h)) << what << ", halfedge " << h.idx();
+  }
+  for (Vertex v : expected.vertices())
+    ASSERT_EQ(expected.halfedge(v), actual.halfedge(v)) << what << ", vertex " << v.idx();
+  for (Face f : expected.faces()) ASSERT_EQ(expected.halfedge(f), actual.halfedge(f)) << what << ", face " << f.idx();
+}
+
+// Whether some vertex's faces form more than one fan (add_face allows that, the one pass does not).
+bool has_vertex_of_two_fans(const Mesh& mesh) {
+  for (Vertex v : mesh.vertices()) {
+    if (mesh.halfedge(v) == Halfedge()) continue;
+    std::size_t around = 0, into = 0;
+    for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) around += h != Halfedge() ? 1 : 0;
+    for (Halfedge h : mesh.halfedges()) into += mesh.target(h) == v ? 1 : 0;
+    if (around != into) return true;
+  }
+  return false;
+}
+
+// The polygons written in one pass against `by_cgal`, built face by face from them; `all_added`:
+// add_face took every face.
+void expect_one_pass_as_add_face(const Mesh& by_cgal, std::size_t vertex_count, const Polygons& polygons,
+                                 bool all_added, const std::string& what) {
+  Mesh one_pass;
+  for (std::size_t v = 0; v < vertex_count; ++v) one_pass.add_vertex(Point(double(v), 0, 0));
+  std::vector<std::uint32_t> corners, starts;
+  for (const auto& polygon : polygons) {
+    starts.push_back(std::uint32_t(corners.size()));
+    for (std::size_t v : polygon) corners.push_back(std::uint32_t(v));
+  }
+  starts.push_back(std::uint32_t(corners.size()));
+  // add_face's edge count where it took every face; else (the one pass fails anyway) any.
+  if (add_faces_in_one_pass(one_pass, corners, starts, all_added ? by_cgal.num_edges() : corners.size() / 2)) {
+    ASSERT_TRUE(all_added) << what;
+    expect_same_arrays(by_cgal, one_pass, what + " (one pass)");
+  } else {
+    EXPECT_TRUE(!all_added || has_vertex_of_two_fans(by_cgal)) << what;
+    EXPECT_EQ(one_pass.num_halfedges(), 0u) << what;
+    EXPECT_EQ(one_pass.num_faces(), 0u) << what;
+    for (Vertex v : one_pass.vertices()) EXPECT_EQ(one_pass.halfedge(v), Halfedge()) << what;
+  }
+}
+
 // Both meshes built from the same polygons in the same order; whether each face was added.
 void expect_same_mesh(std::size_t vertex_count, const Polygons& polygons, const std::string& what) {
   Mesh by_cgal, by_adder;
@@ -49,17 +102,8 @@ void expect_same_mesh(std::size_t vertex_count, const Polygons& polygons, const 
     ASSERT_EQ(a, b) << what << ", face " << added;
     ++added;
   }
-  ASSERT_EQ(by_cgal.num_halfedges(), by_adder.num_halfedges()) << what;
-  ASSERT_EQ(by_cgal.num_faces(), by_adder.num_faces()) << what;
-  for (Halfedge h : by_cgal.halfedges()) {
-    ASSERT_EQ(by_cgal.next(h), by_adder.next(h)) << what << ", halfedge " << h.idx();
-    ASSERT_EQ(by_cgal.prev(h), by_adder.prev(h)) << what << ", halfedge " << h.idx();
-    ASSERT_EQ(by_cgal.target(h), by_adder.target(h)) << what << ", halfedge " << h.idx();
-    ASSERT_EQ(by_cgal.face(h), by_adder.face(h)) << what << ", halfedge " << h.idx();
-  }
-  for (Vertex v : by_cgal.vertices())
-    ASSERT_EQ(by_cgal.halfedge(v), by_adder.halfedge(v)) << what << ", vertex " << v.idx();
-  for (Face f : by_cgal.faces()) ASSERT_EQ(by_cgal.halfedge(f), by_adder.halfedge(f)) << what << ", face " << f.idx();
+  expect_same_arrays(by_cgal, by_adder, what);
+  expect_one_pass_as_add_face(by_cgal, vertex_count, polygons, by_cgal.num_faces() == polygons.size(), what);
 }
 
 void expect_same_mesh_in_orders(const Mesh& mesh, const std::string& what) {
