@@ -119,7 +119,7 @@ if(AUXMESH_BENCH)
   if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
     file(GLOB AUXMESH_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
     if(AUXMESH_BENCH_SOURCES)
-      add_executable(auxmesh_bench ${AUXMESH_BENCH_SOURCES})
+      add_executable(auxmesh_bench ${AUXMESH_BENCH_SOURCES} tools/huge_pages.cpp)  # large arrays on huge pages, as the command
       target_link_libraries(auxmesh_bench PRIVATE auxmesh_lib benchmark::benchmark)
       target_precompile_headers(auxmesh_bench REUSE_FROM auxmesh_mesh)
       target_compile_definitions(auxmesh_bench PRIVATE
