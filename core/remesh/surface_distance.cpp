@@ -23,7 +23,10 @@ Mesh triangulated(const Mesh& m) {
 
 // Hausdorff and mean of the distances from points sampled on `from` to `to`.
 // Grid sampling: deterministic, and spread evenly over each face.
-std::pair<double, double> one_sided(const Mesh& from, const Mesh& to, double spacing) {
+// The samples come face by face, so each search starts from the previous sample's closest face
+// (the tree's own start, a nearest stored point, costs a k-d tree search and a loose first
+// bound), unless the sample is far from the previous one (a jump to another face's samples).
+std::pair<double, double> one_sided(const Mesh& from, const internal::SurfaceProjection& to, double spacing) {
   std::vector<Point> samples;
   PMP::sample_triangle_mesh(from, std::back_inserter(samples),
                             CGAL::parameters::use_grid_sampling(true)
@@ -31,11 +34,16 @@ std::pair<double, double> one_sided(const Mesh& from, const Mesh& to, double spa
                                 .do_sample_vertices(true)
                                 .do_sample_edges(true)
                                 .do_sample_faces(true));
-  const internal::SurfaceProjection projection(to);
   double worst = 0, sum = 0;
+  const double near2 = 4 * spacing * spacing;
+  Point previous = CGAL::ORIGIN;
+  Face previous_face;
   for (const Point& p : samples) {
-    const double d = std::sqrt(projection.squared_distance(p));
+    const internal::SurfaceProjection::Nearest closest =
+        to.nearest(p, CGAL::squared_distance(p, previous) <= near2 ? previous_face : Face());
+    const double d = std::sqrt(CGAL::squared_distance(p, closest.point));
     worst = std::max(worst, d), sum += d;
+    previous = p, previous_face = closest.face;
   }
   return {worst, samples.empty() ? 0.0 : sum / samples.size()};
 }
@@ -44,10 +52,10 @@ std::pair<double, double> one_sided(const Mesh& from, const Mesh& to, double spa
 
 SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, double spacing) {
   const Mesh ta = triangulated(a), tb = triangulated(b);
-  const auto [ab, mean_ab] = one_sided(ta, tb, spacing);
-  const auto [ba, mean_ba] = one_sided(tb, ta, spacing);
-  SurfaceDistance d{std::max(ab, ba), 0.5 * (mean_ab + mean_ba), 0};
   const internal::SurfaceProjection surface_b(tb);
+  const auto [ab, mean_ab] = one_sided(ta, surface_b, spacing);
+  const auto [ba, mean_ba] = one_sided(tb, internal::SurfaceProjection(ta), spacing);
+  SurfaceDistance d{std::max(ab, ba), 0.5 * (mean_ab + mean_ba), 0};
   for (Face f : a.faces()) {
     std::vector<Point> corners;
     for (Vertex v : CGAL::vertices_around_face(a.halfedge(f), a)) corners.push_back(a.point(v));

@@ -21,11 +21,10 @@ struct Frame {
   Vector e, b;  // orthonormal tangent basis of the face
 };
 
-Frame face_frame(const Mesh& m, Face f) {
+Frame face_frame(const Mesh& m, Face f, const Vector& n) {
   const Halfedge h = m.halfedge(f);
   Vector e = m.point(m.target(h)) - m.point(m.source(h));
   e = e / std::sqrt(e.squared_length());
-  const Vector n = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
   return {e, CGAL::cross_product(n, e)};
 }
 
@@ -35,8 +34,11 @@ double angle_in(const Frame& frame, const Vector& v) { return std::atan2(v * fra
 
 CrossField smooth_cross_field(const Mesh& m, const std::vector<bool>& sharp) {
   const std::size_t n = m.number_of_faces();
+  // Each face's normal once (the curvature loop below needs each face's three times).
+  std::vector<Vector> normal(m.num_faces());
+  for (Face f : m.faces()) normal[f.idx()] = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
   std::vector<Frame> frames(n);
-  for (Face f : m.faces()) frames[f.idx()] = face_frame(m, f);
+  for (Face f : m.faces()) frames[f.idx()] = face_frame(m, f, normal[f.idx()]);
 
   // Alignment targets: feature edges (hard) and the curvature tensor of the face's edges (soft,
   // Cohen-Steiner & Morvan: sum of dihedral angle * length * e e^T; its eigenvectors are the
@@ -57,8 +59,8 @@ CrossField smooth_cross_field(const Mesh& m, const std::vector<bool>& sharp) {
         feature += length * std::polar(1.0, 4 * std::atan2(y, x));
         continue;
       }
-      const Vector n1 = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
-      const Vector n2 = CGAL::Polygon_mesh_processing::compute_face_normal(m.face(m.opposite(h)), m);
+      const Vector& n1 = normal[f.idx()];
+      const Vector& n2 = normal[m.face(m.opposite(h)).idx()];
       const double dihedral = std::acos(std::clamp(n1 * n2, -1.0, 1.0));
       const double w = dihedral * length;
       a += w * x * x, b += w * x * y, c += w * y * y;

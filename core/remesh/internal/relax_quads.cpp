@@ -6,15 +6,23 @@
 namespace auxmesh::internal {
 namespace {
 
-std::vector<Point> corners_of(const Mesh& m, Face f) {
-  std::vector<Point> corners;
+// The corners, into `corners` (a buffer kept by the caller: the sweeps' inner loops would
+// otherwise allocate a vector per face visited).
+const std::vector<Point>& corners_of(const Mesh& m, Face f, std::vector<Point>& corners) {
+  corners.clear();
   for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) corners.push_back(m.point(v));
   return corners;
 }
 
-// The corners with vertex `moved` at `at`.
-std::vector<Point> corners_of(const Mesh& m, Face f, Vertex moved, const Point& at) {
+std::vector<Point> corners_of(const Mesh& m, Face f) {
   std::vector<Point> corners;
+  return corners_of(m, f, corners);
+}
+
+// The corners with vertex `moved` at `at`.
+const std::vector<Point>& corners_of(const Mesh& m, Face f, Vertex moved, const Point& at,
+                                     std::vector<Point>& corners) {
+  corners.clear();
   for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) corners.push_back(v == moved ? at : m.point(v));
   return corners;
 }
@@ -64,10 +72,11 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
   const double max_gap2 = 0.25 * edge_length * edge_length;
   // Moving v to `target` keeps every face around it convex, not turned (further) against the
   // surface, and no sharper than it was or than 30 degrees.
+  std::vector<Point> corners;
   const auto keeps_faces = [&](Vertex v, const Point& target) {
     for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
-      const FaceShape before = shape_of_polygon(corners_of(m, f));
-      const FaceShape after = shape_of_polygon(corners_of(m, f, v, target));
+      const FaceShape before = shape_of_polygon(corners_of(m, f, corners));
+      const FaceShape after = shape_of_polygon(corners_of(m, f, v, target, corners));
       const Vector& r = reference[f.idx()];
       const double facing_before = before.normal * r / std::sqrt(before.normal.squared_length());
       const double facing_after = after.normal * r / std::sqrt(after.normal.squared_length());
@@ -89,7 +98,7 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
       Vector centre_sum(0, 0, 0);
       int n = 0;
       for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
-        centre_sum = centre_sum + (mean_point(corners_of(m, f)) - CGAL::ORIGIN);
+        centre_sum = centre_sum + (mean_point(corners_of(m, f, corners)) - CGAL::ORIGIN);
         ++n;
       }
       const Vector normal = mean_reference_normal(v);
@@ -115,7 +124,7 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
       // each face must also face the surface's normal where it then lies.
       const auto faces_the_surface = [&](const Point& target) {
         for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
-          const auto corners = corners_of(m, f, v, target);
+          corners_of(m, f, v, target, corners);
           if (shape_of_polygon(corners).normal * surface.closest(mean_point(corners)).normal <= 0) return false;
         }
         return true;

@@ -21,9 +21,29 @@ SurfaceProjection::SurfaceProjection(const Mesh& triangles) : triangles_(triangl
 
 SurfaceProjection::~SurfaceProjection() = default;
 
+SurfaceProjection::Nearest SurfaceProjection::nearest(const Point& p, Face near) const {
+  if (near == Face()) {
+    const auto [point, face] = tree_->tree.closest_point_and_primitive(p);
+    return {point, face};
+  }
+  // The triangle with its corners in the order the tree's primitives give them, so that the start
+  // is exactly the point the search computes for that face.
+  const Mesh& m = triangles_;
+  const Halfedge h = m.halfedge(near);
+  const Kernel::Triangle_3 triangle(m.point(m.target(h)), m.point(m.target(m.next(h))), m.point(m.source(h)));
+  const Point start = Kernel().construct_projected_point_3_object()(triangle, p);
+  const auto [point, face] = tree_->tree.closest_point_and_primitive(p, {start, near});
+  return {point, face};
+}
+
 SurfaceProjection::Hit SurfaceProjection::closest(const Point& p) const {
-  const auto [point, face] = tree_->tree.closest_point_and_primitive(p);
-  return {point, CGAL::Polygon_mesh_processing::compute_face_normal(face, triangles_)};
+  const auto [point, face] = nearest(p);
+  if (normal_.empty()) normal_.resize(triangles_.num_faces()), has_normal_.resize(triangles_.num_faces());
+  if (!has_normal_[face.idx()]) {
+    normal_[face.idx()] = CGAL::Polygon_mesh_processing::compute_face_normal(face, triangles_);
+    has_normal_[face.idx()] = true;
+  }
+  return {point, normal_[face.idx()]};
 }
 
 double SurfaceProjection::squared_distance(const Point& p) const { return tree_->tree.squared_distance(p); }

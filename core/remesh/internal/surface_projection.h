@@ -5,6 +5,7 @@
 #include "core/mesh/mesh_types.h"
 
 #include <memory>
+#include <vector>
 
 namespace auxmesh::internal {
 
@@ -15,6 +16,15 @@ class SurfaceProjection {
   ~SurfaceProjection();
   SurfaceProjection(const SurfaceProjection&) = delete;
   SurfaceProjection& operator=(const SurfaceProjection&) = delete;
+
+  struct Nearest {
+    Point point;
+    Face face;
+  };
+  /// The closest point. With `near` (the face of a neighbouring query's answer) the search starts
+  /// from p's closest point on that face: a tight first bound prunes the tree much sooner than
+  /// the default start (a nearest stored point, found by a k-d tree search).
+  Nearest nearest(const Point& p, Face near = Face()) const;
 
   struct Hit {
     Point point;
@@ -27,6 +37,10 @@ class SurfaceProjection {
   struct Tree;
   const Mesh& triangles_;
   std::unique_ptr<Tree> tree_;
+  // Unit normals of the faces hit so far, by face index (computed once each: the relaxation asks
+  // for the same faces' normals sweep after sweep).
+  mutable std::vector<Vector> normal_;
+  mutable std::vector<bool> has_normal_;
 };
 
 }  // namespace auxmesh::internal
