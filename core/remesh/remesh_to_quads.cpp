@@ -238,7 +238,7 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
                         ", components " + std::to_string(in.components) + " -> " + std::to_string(out.components) +
                         ", boundary loops " + std::to_string(in.boundary_loops) + " -> " +
                         std::to_string(out.boundary_loops));
-  const SurfaceDistance distance = surface_distance(result.quads, reference, result.target_edge / 4);
+  const SurfaceDistance distance = surface_distance(result.quads, reference, projection, result.target_edge / 4);
   result.hausdorff = distance.hausdorff;
   result.mean_distance = distance.mean;
   result.folded_faces = distance.faces_against;

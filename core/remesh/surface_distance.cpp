@@ -51,10 +51,15 @@ std::pair<double, double> one_sided(const Mesh& from, const internal::SurfacePro
 }  // namespace
 
 SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, double spacing) {
-  const Mesh ta = triangulated(a), tb = triangulated(b);
-  const internal::SurfaceProjection surface_b(tb);
+  const Mesh tb = triangulated(b);
+  return surface_distance(a, tb, internal::SurfaceProjection(tb), spacing);
+}
+
+SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const internal::SurfaceProjection& surface_b,
+                                 double spacing) {
+  const Mesh ta = triangulated(a);
   const auto [ab, mean_ab] = one_sided(ta, surface_b, spacing);
-  const auto [ba, mean_ba] = one_sided(tb, internal::SurfaceProjection(ta), spacing);
+  const auto [ba, mean_ba] = one_sided(b, internal::SurfaceProjection(ta), spacing);
   SurfaceDistance d{std::max(ab, ba), 0.5 * (mean_ab + mean_ba), 0};
   for (Face f : a.faces()) {
     std::vector<Point> corners;
