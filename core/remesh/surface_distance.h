@@ -9,10 +9,6 @@
 
 namespace auxmesh {
 
-namespace internal {
-class SurfaceProjection;
-}
-
 struct SurfaceDistance {
   double hausdorff = 0;
   double mean = 0;  // mean of the two one-sided means
@@ -25,11 +21,5 @@ struct SurfaceDistance {
 /// as fans for the purpose; neither mesh is changed).
 /// \pre both meshes are valid polygon Surface_meshes with faces; spacing > 0.
 SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, double spacing);
-
-/// The same with b's closest-point search already built (`b_surface`, over `b`), which the
-/// remesher has for its input: the measure then builds one search tree instead of two.
-/// \pre `b` is a triangle mesh without removed elements.
-SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const internal::SurfaceProjection& b_surface,
-                                 double spacing);
 
 }  // namespace auxmesh

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/mesh/mesh_types.h"
+#include "core/remesh/surface_distance.h"
 
 #include <memory>
 #include <vector>
@@ -44,3 +45,14 @@ class SurfaceProjection {
 };
 
 }  // namespace auxmesh::internal
+
+namespace auxmesh {
+
+/// surface_distance (core/remesh/surface_distance.h) with b's closest-point search already built
+/// (`b_surface`, over `b`), which the remesher has for its input: the measure then builds one
+/// search tree instead of two.
+/// \pre `b` is a triangle mesh without removed elements.
+SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const internal::SurfaceProjection& b_surface,
+                                 double spacing);
+
+}  // namespace auxmesh
