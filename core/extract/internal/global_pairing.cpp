@@ -92,6 +92,54 @@ int credit_from_corners(const M& mesh, const BowTieUp& up, Vertex v, const Halfe
   return 0;
 }
 
+// Whether the star of v (its four faces, `corners` as incoming_ccw lists them) is a 2 x 2 grid:
+// four quads with nine distinct corners. Then credit_from_corners at v depends only on how each
+// face is paired relative to its corner at v: which of its sides is shared, counted from the
+// corner, and whether the bow tie starts in that face.
+bool like_a_grid(const Mesh& mesh, const std::vector<Halfedge>& corners) {
+  std::vector<Vertex> star;
+  for (Halfedge k : corners) {
+    if (mesh.degree(mesh.face(k)) != 4) return false;
+    for (Vertex w : mesh.vertices_around_face(k)) star.push_back(w);
+  }
+  std::sort(star.begin(), star.end());
+  return std::unique(star.begin(), star.end()) - star.begin() == 9;
+}
+
+// credit_from_corners at the centre of a 2 x 2 grid for every pairing of its four faces: index
+// sum of 9^k c_k over the faces k in incoming_ccw's order, c_k = 0 unpaired, else 1 + the shared
+// side's place in the face counted from the corner's incoming halfedge + 4 if the bow tie starts
+// in face k. Computed once, from credit_from_corners itself.
+const std::vector<signed char>& grid_credits() {
+  static const std::vector<signed char> table = [] {
+    Mesh grid;
+    std::vector<Vertex> points;
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) points.push_back(grid.add_vertex(Point(x, y, 0)));
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x)
+        grid.add_face(points[3 * y + x], points[3 * y + x + 1], points[3 * y + x + 4], points[3 * y + x + 3]);
+    const Vertex centre = points[4];
+    std::vector<Halfedge> corners;
+    incoming_ccw(grid, centre, corners);
+    std::vector<signed char> credits(9 * 9 * 9 * 9, 0);
+    BowTieUp up(grid.number_of_faces());
+    for (std::size_t index = 0; index < credits.size(); ++index) {
+      std::size_t rest = index;
+      for (Halfedge corner : corners) {
+        const int code = int(rest % 9);
+        rest /= 9;
+        Halfedge shared = corner;  // the side `code` places on from the corner
+        for (int turn = 0; code > 0 && turn < (code - 1) % 4; ++turn) shared = grid.next(shared);
+        up[grid.face(corner).idx()] = code == 0 ? Halfedge() : code > 4 ? shared : grid.opposite(shared);
+      }
+      credits[index] = static_cast<signed char>(credit_from_corners(grid, up, centre, corners.data()));
+    }
+    return credits;
+  }();
+  return table;
+}
+
 class GlobalPairing {
  public:
   GlobalPairing(const Mesh& mesh, BowTieUp& up)
@@ -111,14 +159,20 @@ class GlobalPairing {
     // Their four corners are listed once, and each one's credit is kept for the current pairing.
     may_carry_.assign(mesh.number_of_vertices(), 0);
     first_corner_.assign(mesh.number_of_vertices(), 0);
+    position_.assign(mesh.number_of_halfedges(), 0);
+    for (Face f : mesh.faces()) {
+      unsigned char at = 0;
+      for (Halfedge k : mesh.halfedges_around_face(mesh.halfedge(f))) position_[k.idx()] = at++;
+    }
     std::vector<Halfedge> around;
     for (Vertex v : mesh.vertices()) {
       if (mesh.is_border(v)) continue;
       incoming_ccw(mesh, v, around);
       if (around.size() != 4) continue;
-      may_carry_[v.idx()] = 1;
+      may_carry_[v.idx()] = like_a_grid(mesh, around) ? 2 : 1;
       first_corner_[v.idx()] = corners_of_.size();
       corners_of_.insert(corners_of_.end(), around.begin(), around.end());
+      for (Halfedge k : around) corner_faces_.push_back(mesh.face(k));
     }
     count_all_credits();
   }
@@ -188,7 +242,21 @@ class GlobalPairing {
   // A vertex's credit depends only on the pairing of its own faces: the credits are kept per
   // vertex and a move recounts them only at the corners of the faces it changed.
   const Halfedge* corners_at(Vertex v) const { return &corners_of_[first_corner_[v.idx()]]; }
-  int fresh_credit(Vertex v) const { return credit_from_corners(mesh_, up_, v, corners_at(v)); }
+  int fresh_credit(Vertex v) const {
+    if (may_carry_[v.idx()] != 2) return credit_from_corners(mesh_, up_, v, corners_at(v));
+    // Each face's bow tie as seen from its corner at v, then the grid's credit for those four.
+    const Halfedge* corners = corners_at(v);
+    const Face* faces = &corner_faces_[first_corner_[v.idx()]];
+    int index = 0;
+    for (int k = 3; k >= 0; --k) {
+      const Halfedge h = up_[faces[k].idx()];
+      if (h == Halfedge()) return 0;  // as credit_from_corners: every face must be paired
+      const bool starts = mesh_.face(h) == faces[k];
+      const int turn = (position_[(starts ? h : mesh_.opposite(h)).idx()] - position_[corners[k].idx()]) & 3;
+      index = 9 * index + 1 + turn + (starts ? 4 : 0);
+    }
+    return grid_credits()[std::size_t(index)];
+  }
   void count_all_credits() {
     credit_.assign(surface_.number_of_vertices(), 0);
     for (Vertex v : surface_.vertices())
@@ -349,6 +417,7 @@ class GlobalPairing {
     if (h == Halfedge()) return true;
     const Vertex corner = upper_opposite_corner(mesh_, f, h);
     if (!may_carry_[corner.idx()] || credit_[corner.idx()] == 0) return true;
+    if (credit_[corner.idx()] == 1) return false;  // f is the one quad below
     // A site credits the first two quads below it, in incoming_ccw's order: a third is lost too
     // (where two bow ties of one stripe meet head to head).
     int below = 0;
@@ -747,9 +816,12 @@ class GlobalPairing {
   std::vector<Face> region_, ring_, next_ring_;
   std::vector<Halfedge> saved_, turned_, around_, stripe_;
   std::deque<Halfedge> seeds_;
-  std::vector<Halfedge> corners_of_;                       // four per vertex that may carry, in incoming_ccw's order
-  std::vector<std::size_t> first_corner_;                  // per vertex, its first in corners_of_
-  std::vector<signed char> credit_;                        // per vertex, internal_bow_tie_credit of the current pairing
+  std::vector<Halfedge> corners_of_;       // four per vertex that may carry, in incoming_ccw's order
+  std::vector<Face> corner_faces_;         // their faces
+  std::vector<unsigned char> position_;    // per halfedge, its place in its face from halfedge(f)
+                                           // may_carry_ 2: a vertex like_a_grid, whose credit the grid's table gives
+  std::vector<std::size_t> first_corner_;  // per vertex, its first in corners_of_
+  std::vector<signed char> credit_;        // per vertex, internal_bow_tie_credit of the current pairing
   std::vector<std::pair<Vertex, signed char>> recounted_;  // credits a move changed, until it is kept
   std::vector<std::size_t> changed_at_, tried_at_;         // move counter when a face changed / a ball was tried
   std::size_t move_ = 0;
