@@ -31,7 +31,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <memory>
 #include <numeric>
 #include <random>
@@ -237,7 +236,9 @@ class GlobalPairing {
     return q != r && in_region_[q.idx()] && in_region_[r.idx()] && is_quad_[q.idx()] && is_quad_[r.idx()] &&
            !paired(q) && !paired(r);
   }
-  void pair(Halfedge h) { up_[mesh_.face(h).idx()] = up_[mesh_.face(mesh_.opposite(h)).idx()] = h; }
+  [[gnu::always_inline]] void pair(Halfedge h) {
+    up_[mesh_.face(h).idx()] = up_[mesh_.face(mesh_.opposite(h)).idx()] = h;
+  }
 
   // A vertex's credit depends only on the pairing of its own faces: the credits are kept per
   // vertex and a move recounts them only at the corners of the faces it changed.
@@ -263,10 +264,16 @@ class GlobalPairing {
       if (may_carry_[v.idx()]) credit_[v.idx()] = static_cast<signed char>(fresh_credit(v));
   }
   // Grows the stripes of `seeds_` (consumed) into the region.
-  void grow() {
-    grow_stripes(
-        mesh_, seeds_, [this](Halfedge h) { return can_pair_in_region(h); }, [this](Halfedge h) { pair(h); }, stripe_);
-  }
+  // (Function objects forced inline: GCC does not always inline the lambdas into the walk.)
+  struct CanPairInRegion {
+    const GlobalPairing* search;
+    [[gnu::always_inline]] bool operator()(Halfedge h) const { return search->can_pair_in_region(h); }
+  };
+  struct Pair {
+    GlobalPairing* search;
+    [[gnu::always_inline]] void operator()(Halfedge h) const { search->pair(h); }
+  };
+  [[gnu::flatten]] void grow() { grow_stripes(mesh_, seeds_, CanPairInRegion{this}, Pair{this}, stripe_); }
 
   // The region: faces with their partners, so that unpairing it leaves no half bow tie behind.
   void add_to_region(Face f) {
@@ -405,7 +412,8 @@ class GlobalPairing {
       for (Halfedge k : mesh_.halfedges_around_face(q))
         if (chosen == Halfedge() && can_pair_in_region(k)) chosen = k;
       if (chosen == Halfedge()) continue;
-      seeds_.assign(1, chosen);
+      seeds_.clear();
+      seeds_.push_back(chosen);
       grow();
     }
   }
@@ -815,7 +823,7 @@ class GlobalPairing {
   std::vector<int> domain_;  // per face, as phase_domains() last labelled them
   std::vector<Face> region_, ring_, next_ring_;
   std::vector<Halfedge> saved_, turned_, around_, stripe_;
-  std::deque<Halfedge> seeds_;
+  HalfedgeQueue seeds_;
   std::vector<Halfedge> corners_of_;       // four per vertex that may carry, in incoming_ccw's order
   std::vector<Face> corner_faces_;         // their faces
   std::vector<unsigned char> position_;    // per halfedge, its place in its face from halfedge(f)

@@ -43,13 +43,33 @@ inline Halfedge stripe_right(const M& mesh, Halfedge h) {
   return mesh.next(mesh.next(across));
 }
 
+// A first-in first-out queue of halfedges in one vector, for grow_stripes on hot paths: unlike a
+// std::deque it allocates nothing once grown, and pushing and popping are an index each.
+// (Growing is out of line so that a push stays small enough for GCC to inline into the walk.)
+class HalfedgeQueue {
+ public:
+  bool empty() const { return head_ == tail_; }
+  Halfedge front() const { return items_[head_]; }
+  void pop_front() { ++head_; }
+  void push_back(Halfedge h) {
+    if (tail_ == items_.size()) grow();
+    items_[tail_++] = h;
+  }
+  void clear() { head_ = tail_ = 0; }
+
+ private:
+  [[gnu::noinline]] void grow() { items_.resize(2 * items_.size() + 64); }
+  std::vector<Halfedge> items_;
+  std::size_t head_ = 0, tail_ = 0;
+};
+
 // FINDBOWTIES: grows the stripe through each seed up and down until it closes or stops, then the
 // stripes beside each of its bow ties, breadth first (a queue instead of recursion, so deep
 // meshes cannot overflow the stack). `can_pair(h)` says whether the bow tie h may be added,
-// `pair(h)` adds it; `seeds` is consumed. `stripe` is scratch space (reused on hot paths).
-template <class M, class CanPair, class Pair>
-void grow_stripes(const M& mesh, std::deque<Halfedge>& seeds, CanPair&& can_pair, Pair&& pair,
-                  std::vector<Halfedge>& stripe) {
+// `pair(h)` adds it; `seeds` (a std::deque or a HalfedgeQueue) is consumed. `stripe` is scratch
+// space (reused on hot paths).
+template <class M, class Queue, class CanPair, class Pair>
+void grow_stripes(const M& mesh, Queue& seeds, CanPair&& can_pair, Pair&& pair, std::vector<Halfedge>& stripe) {
   while (!seeds.empty()) {
     const Halfedge s = seeds.front();
     seeds.pop_front();
