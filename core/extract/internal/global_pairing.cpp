@@ -29,6 +29,7 @@
 #include "core/extract/internal/stripe_walk.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -139,6 +140,16 @@ const std::vector<signed char>& grid_credits() {
   return table;
 }
 
+// A face's code (GlobalPairing::code_of) as seen from one of its corners, the grid_credits
+// index digit: row 9 x the corner's place in the face, column the code.
+constexpr std::array<unsigned char, 36> seen_from_corner = [] {
+  std::array<unsigned char, 36> seen{};
+  for (int place = 0; place < 4; ++place)
+    for (int code = 1; code < 9; ++code)
+      seen[std::size_t(9 * place + code)] = static_cast<unsigned char>(1 + ((code - 1 - place) & 3) + ((code - 1) & 4));
+  return seen;
+}();
+
 class GlobalPairing {
  public:
   GlobalPairing(const Mesh& mesh, BowTieUp& up)
@@ -171,8 +182,13 @@ class GlobalPairing {
       may_carry_[v.idx()] = like_a_grid(mesh, around) ? 2 : 1;
       first_corner_[v.idx()] = corners_of_.size();
       corners_of_.insert(corners_of_.end(), around.begin(), around.end());
-      for (Halfedge k : around) corner_faces_.push_back(mesh.face(k));
+      for (Halfedge k : around) {
+        corner_faces_.push_back(mesh.face(k));
+        corner_rows_.push_back(static_cast<unsigned char>(9 * position_[k.idx()]));
+      }
     }
+    code_.resize(mesh.number_of_faces());
+    for (Face f : mesh.faces()) code_[f.idx()] = code_of(f, up_[f.idx()]);
     count_all_credits();
   }
 
@@ -237,7 +253,21 @@ class GlobalPairing {
            !paired(q) && !paired(r);
   }
   [[gnu::always_inline]] void pair(Halfedge h) {
-    up_[mesh_.face(h).idx()] = up_[mesh_.face(mesh_.opposite(h)).idx()] = h;
+    const Face q = mesh_.face(h), r = mesh_.face(mesh_.opposite(h));
+    up_[q.idx()] = up_[r.idx()] = h;
+    code_[q.idx()] = static_cast<unsigned char>(5 + position_[h.idx()]);
+    code_[r.idx()] = static_cast<unsigned char>(1 + position_[mesh_.opposite(h).idx()]);
+  }
+  // Every change of the pairing goes through pair() or set_up(), which keep code_ with up_.
+  void set_up(Face f, Halfedge h) {
+    up_[f.idx()] = h;
+    code_[f.idx()] = code_of(f, h);
+  }
+  // 0 unpaired, else 1 + the place of the shared side in f + 4 if the bow tie starts in f.
+  unsigned char code_of(Face f, Halfedge h) const {
+    if (h == Halfedge()) return 0;
+    const bool starts = mesh_.face(h) == f;
+    return static_cast<unsigned char>(1 + position_[(starts ? h : mesh_.opposite(h)).idx()] + (starts ? 4 : 0));
   }
 
   // A vertex's credit depends only on the pairing of its own faces: the credits are kept per
@@ -246,17 +276,12 @@ class GlobalPairing {
   int fresh_credit(Vertex v) const {
     if (may_carry_[v.idx()] != 2) return credit_from_corners(mesh_, up_, v, corners_at(v));
     // Each face's bow tie as seen from its corner at v, then the grid's credit for those four.
-    const Halfedge* corners = corners_at(v);
-    const Face* faces = &corner_faces_[first_corner_[v.idx()]];
-    int index = 0;
-    for (int k = 3; k >= 0; --k) {
-      const Halfedge h = up_[faces[k].idx()];
-      if (h == Halfedge()) return 0;  // as credit_from_corners: every face must be paired
-      const bool starts = mesh_.face(h) == faces[k];
-      const int turn = (position_[(starts ? h : mesh_.opposite(h)).idx()] - position_[corners[k].idx()]) & 3;
-      index = 9 * index + 1 + turn + (starts ? 4 : 0);
-    }
-    return grid_credits()[std::size_t(index)];
+    const std::size_t first = first_corner_[v.idx()];
+    const Face* faces = &corner_faces_[first];
+    const unsigned char* rows = &corner_rows_[first];
+    std::size_t index = 0;
+    for (int k = 3; k >= 0; --k) index = 9 * index + seen_from_corner[rows[k] + code_[faces[k].idx()]];
+    return grid_credits_[index];
   }
   void count_all_credits() {
     credit_.assign(surface_.number_of_vertices(), 0);
@@ -325,7 +350,7 @@ class GlobalPairing {
       for (Face f : region_) changed_at_[f.idx()] = move_;
       return true;
     }
-    for (std::size_t i = 0; i < region_.size(); ++i) up_[region_[i].idx()] = saved_[i];
+    for (std::size_t i = 0; i < region_.size(); ++i) set_up(region_[i], saved_[i]);
     return false;
   }
   void save_region() {
@@ -355,7 +380,7 @@ class GlobalPairing {
       // one: not worth counting.
       if (2 * region_.size() <= surface_.number_of_faces()) {
         save_region();
-        for (Face f : region_) up_[f.idx()] = proposal[f.idx()];
+        for (Face f : region_) set_up(f, proposal[f.idx()]);
         keep_if_better();
       }
       done.insert(done.end(), region_.begin(), region_.end());  // marked until the sweep ends
@@ -386,7 +411,7 @@ class GlobalPairing {
   void regrow_from(std::initializer_list<Halfedge> from) { regrow_from(from.begin(), from.end()); }
   template <class Iterator>
   void regrow_from(Iterator begin, Iterator end) {
-    for (Face f : region_) up_[f.idx()] = Halfedge();
+    for (Face f : region_) set_up(f, Halfedge());
     seeds_.clear();
     for (Iterator h = begin; h != end; ++h)
       for (Halfedge w : {step_up(mesh_, *h), step_down(mesh_, *h), stripe_left(mesh_, *h), stripe_right(mesh_, *h)})
@@ -596,7 +621,7 @@ class GlobalPairing {
       return false;
     }
     save_region();
-    for (Face g : region_) up_[g.idx()] = Halfedge();
+    for (Face g : region_) set_up(g, Halfedge());
     for (Halfedge c : new_pairs_)
       if (can_pair_in_region(c)) pair(oriented(c));
     pair_leftovers();
@@ -689,7 +714,7 @@ class GlobalPairing {
       consider(temperature, rng, unit, paired_total, inner_total, paired_floor, best_inner, best_paired, undo);
       clear_region();
     }
-    for (auto it = undo.rbegin(); it != undo.rend(); ++it) up_[it->first.idx()] = it->second;
+    for (auto it = undo.rbegin(); it != undo.rend(); ++it) set_up(it->first, it->second);
     ++move_;
     for (const auto& [f, h] : undo) changed_at_[f.idx()] = move_;
     count_all_credits();
@@ -723,7 +748,7 @@ class GlobalPairing {
       }
       return;
     }
-    for (std::size_t i = 0; i < region_.size(); ++i) up_[region_[i].idx()] = saved_[i];
+    for (std::size_t i = 0; i < region_.size(); ++i) set_up(region_[i], saved_[i]);
   }
 
   // A bow tie credits the quads below an internal bow tie along its orientation; where stripes
@@ -824,8 +849,11 @@ class GlobalPairing {
   std::vector<Face> region_, ring_, next_ring_;
   std::vector<Halfedge> saved_, turned_, around_, stripe_;
   HalfedgeQueue seeds_;
-  std::vector<Halfedge> corners_of_;       // four per vertex that may carry, in incoming_ccw's order
-  std::vector<Face> corner_faces_;         // their faces
+  std::vector<Halfedge> corners_of_;        // four per vertex that may carry, in incoming_ccw's order
+  std::vector<Face> corner_faces_;          // their faces
+  std::vector<unsigned char> corner_rows_;  // 9 x the corner's place in its face: a row of seen_from_corner
+  std::vector<unsigned char> code_;         // per face, code_of its bow tie
+  const signed char* grid_credits_ = grid_credits().data();
   std::vector<unsigned char> position_;    // per halfedge, its place in its face from halfedge(f)
                                            // may_carry_ 2: a vertex like_a_grid, whose credit the grid's table gives
   std::vector<std::size_t> first_corner_;  // per vertex, its first in corners_of_
