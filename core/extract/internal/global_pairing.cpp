@@ -187,6 +187,13 @@ class GlobalPairing {
         corner_rows_.push_back(static_cast<unsigned char>(9 * position_[k.idx()]));
       }
     }
+    open_.assign(mesh.number_of_faces(), 0);
+    between_quads_.assign(mesh.number_of_halfedges(), 0);
+    for (Halfedge h : mesh.halfedges())
+      if (!mesh.is_border(h) && !mesh.is_border(mesh.opposite(h))) {
+        const Face q = mesh.face(h), r = mesh.face(mesh.opposite(h));
+        between_quads_[h.idx()] = q != r && is_quad_[q.idx()] && is_quad_[r.idx()];
+      }
     code_.resize(mesh.number_of_faces());
     for (Face f : mesh.faces()) code_[f.idx()] = code_of(f, up_[f.idx()]);
     count_all_credits();
@@ -246,15 +253,15 @@ class GlobalPairing {
     const Halfedge o = mesh_.opposite(h);
     return mesh_.is_border(o) ? Face() : mesh_.face(o);
   }
+  // Whether h joins two distinct unpaired quads of the region.
   [[gnu::always_inline]] bool can_pair_in_region(Halfedge h) const {
-    if (h == Halfedge() || mesh_.is_border(h) || mesh_.is_border(mesh_.opposite(h))) return false;
-    const Face q = mesh_.face(h), r = mesh_.face(mesh_.opposite(h));
-    return q != r && in_region_[q.idx()] && in_region_[r.idx()] && is_quad_[q.idx()] && is_quad_[r.idx()] &&
-           !paired(q) && !paired(r);
+    return h != Halfedge() && between_quads_[h.idx()] && open_[mesh_.face(h).idx()] &&
+           open_[mesh_.face(mesh_.opposite(h)).idx()];
   }
   [[gnu::always_inline]] void pair(Halfedge h) {
     const Face q = mesh_.face(h), r = mesh_.face(mesh_.opposite(h));
     up_[q.idx()] = up_[r.idx()] = h;
+    open_[q.idx()] = open_[r.idx()] = 0;
     code_[q.idx()] = static_cast<unsigned char>(5 + position_[h.idx()]);
     code_[r.idx()] = static_cast<unsigned char>(1 + position_[mesh_.opposite(h).idx()]);
   }
@@ -262,6 +269,7 @@ class GlobalPairing {
   void set_up(Face f, Halfedge h) {
     up_[f.idx()] = h;
     code_[f.idx()] = code_of(f, h);
+    open_[f.idx()] = in_region_[f.idx()] && h == Halfedge();
   }
   // 0 unpaired, else 1 + the place of the shared side in f + 4 if the bow tie starts in f.
   unsigned char code_of(Face f, Halfedge h) const {
@@ -304,11 +312,12 @@ class GlobalPairing {
   void add_to_region(Face f) {
     if (f == Face() || in_region_[f.idx()] || !is_quad_[f.idx()]) return;
     in_region_[f.idx()] = 1;
+    open_[f.idx()] = !paired(f);
     region_.push_back(f);
     if (paired(f)) add_to_region(partner(f));
   }
   void clear_region() {
-    for (Face f : region_) in_region_[f.idx()] = 0;
+    for (Face f : region_) in_region_[f.idx()] = open_[f.idx()] = 0;
     region_.clear();
   }
 
@@ -386,7 +395,7 @@ class GlobalPairing {
       done.insert(done.end(), region_.begin(), region_.end());  // marked until the sweep ends
       region_.clear();
     }
-    for (Face f : done) in_region_[f.idx()] = 0;
+    for (Face f : done) in_region_[f.idx()] = open_[f.idx()] = 0;
   }
 
   // The bow ties just outside the region, one halfedge each, in the order met (in `around_`, kept
@@ -845,7 +854,9 @@ class GlobalPairing {
   BowTieUp& up_;
   GlobalPairingStats stats_;
   std::vector<char> is_quad_, in_region_, may_carry_;
-  std::vector<int> domain_;  // per face, as phase_domains() last labelled them
+  std::vector<char> open_;           // per face: in the region and unpaired (region faces are quads)
+  std::vector<char> between_quads_;  // per halfedge: its edge joins two distinct quads
+  std::vector<int> domain_;          // per face, as phase_domains() last labelled them
   std::vector<Face> region_, ring_, next_ring_;
   std::vector<Halfedge> saved_, turned_, around_, stripe_;
   HalfedgeQueue seeds_;
