@@ -150,6 +150,18 @@ constexpr std::array<unsigned char, 36> seen_from_corner = [] {
   return seen;
 }();
 
+// The four entries of quad f in a per-quad array of four.
+template <class T>
+struct QuadSides {
+  const T* first;
+  const T* begin() const { return first; }
+  const T* end() const { return first + 4; }
+};
+template <class T>
+QuadSides<T> quad_sides(const std::vector<T>& per_quad, Face f) {
+  return {per_quad.data() + 4 * std::size_t(f.idx())};
+}
+
 class GlobalPairing {
  public:
   GlobalPairing(const Mesh& mesh, BowTieUp& up)
@@ -185,6 +197,16 @@ class GlobalPairing {
       for (Halfedge k : around) {
         corner_faces_.push_back(mesh.face(k));
         corner_rows_.push_back(static_cast<unsigned char>(9 * position_[k.idx()]));
+      }
+    }
+    across_.assign(4 * mesh.number_of_faces(), Face());
+    corners_of_quad_.assign(4 * mesh.number_of_faces(), Vertex());
+    for (Face f : mesh.faces()) {
+      if (!is_quad_[f.idx()]) continue;
+      std::size_t at = 4 * f.idx();
+      for (Halfedge k : mesh.halfedges_around_face(mesh.halfedge(f))) {
+        if (!mesh.is_border(mesh.opposite(k))) across_[at] = mesh.face(mesh.opposite(k));
+        corners_of_quad_[at++] = mesh.target(k);
       }
     }
     open_.assign(mesh.number_of_faces(), 0);
@@ -332,8 +354,7 @@ class GlobalPairing {
       const Face f = region_[i];
       if (up_[f.idx()] == saved_[i]) continue;
       change.paired += long(paired(f)) - long(saved_[i] != Halfedge());
-      for (Halfedge k : mesh_.halfedges_around_face(f)) {
-        const Vertex v = mesh_.target(k);
+      for (const Vertex v : quad_sides(corners_of_quad_, f)) {
         if (vertex_stamp_[v.idx()] == stamp_) continue;
         vertex_stamp_[v.idx()] = stamp_;
         if (!may_carry_[v.idx()]) continue;
@@ -359,8 +380,11 @@ class GlobalPairing {
       for (Face f : region_) changed_at_[f.idx()] = move_;
       return true;
     }
-    for (std::size_t i = 0; i < region_.size(); ++i) set_up(region_[i], saved_[i]);
+    put_back_region();
     return false;
+  }
+  void put_back_region() {
+    for (std::size_t i = 0; i < region_.size(); ++i) set_up(region_[i], saved_[i]);
   }
   void save_region() {
     saved_.clear();
@@ -405,8 +429,7 @@ class GlobalPairing {
     around.clear();
     ++stamp_;
     for (Face f : region_)
-      for (Halfedge k : mesh_.halfedges_around_face(f)) {
-        const Face n = neighbour(k);
+      for (const Face n : quad_sides(across_, f)) {
         if (n == Face() || in_region_[n.idx()] || !paired(n)) continue;
         const Halfedge h = up_[n.idx()];
         if (edge_stamp_[mesh_.edge(h).idx()] == stamp_) continue;
@@ -487,8 +510,7 @@ class GlobalPairing {
     for (int step = 0; step < radius; ++step) {
       next_ring_.clear();
       for (Face f : ring_)
-        for (Halfedge k : mesh_.halfedges_around_face(f)) {
-          const Face n = neighbour(k);
+        for (const Face n : quad_sides(across_, f)) {
           if (n == Face() || in_region_[n.idx()] || !is_quad_[n.idx()]) continue;
           const std::size_t size = region_.size();
           add_to_region(n);
@@ -502,8 +524,7 @@ class GlobalPairing {
   bool changed_since_tried(Face center) const {
     for (Face f : region_) {
       if (changed_at_[f.idx()] >= tried_at_[center.idx()]) return true;
-      for (Halfedge k : mesh_.halfedges_around_face(f)) {
-        const Face n = neighbour(k);
+      for (const Face n : quad_sides(across_, f)) {
         if (n != Face() && changed_at_[n.idx()] >= tried_at_[center.idx()]) return true;
       }
     }
@@ -757,7 +778,7 @@ class GlobalPairing {
       }
       return;
     }
-    for (std::size_t i = 0; i < region_.size(); ++i) set_up(region_[i], saved_[i]);
+    put_back_region();
   }
 
   // A bow tie credits the quads below an internal bow tie along its orientation; where stripes
@@ -854,6 +875,11 @@ class GlobalPairing {
   BowTieUp& up_;
   GlobalPairingStats stats_;
   std::vector<char> is_quad_, in_region_, may_carry_;
+  // Per quad, in the order of its halfedges from halfedge(f): the faces across its sides (null at
+  // the border) and the sides' targets; the loops over a region's quads read these instead of
+  // walking each face's halfedges.
+  std::vector<Face> across_;
+  std::vector<Vertex> corners_of_quad_;
   std::vector<char> open_;           // per face: in the region and unpaired (region faces are quads)
   std::vector<char> between_quads_;  // per halfedge: its edge joins two distinct quads
   std::vector<int> domain_;          // per face, as phase_domains() last labelled them
