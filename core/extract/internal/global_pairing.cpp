@@ -106,12 +106,14 @@ bool like_a_grid(const Mesh& mesh, const std::vector<Halfedge>& corners) {
   return std::unique(star.begin(), star.end()) - star.begin() == 9;
 }
 
-// credit_from_corners at the centre of a 2 x 2 grid for every pairing of its four faces: index
-// sum of 9^k c_k over the faces k in incoming_ccw's order, c_k = 0 unpaired, else 1 + the shared
-// side's place in the face counted from the corner's incoming halfedge + 4 if the bow tie starts
-// in face k. Computed once, from credit_from_corners itself.
-const std::vector<signed char>& grid_credits() {
-  static const std::vector<signed char> table = [] {
+// The site at the centre of a 2 x 2 grid for every pairing of its four faces: its credit
+// (credit_from_corners) in bits 0-1, and bit 2 + k set where face k is one of the quads it
+// credits (the first two below it in incoming_ccw's order, as GlobalPairing::lost counts them).
+// Index: sum of 9^k c_k over the faces k in incoming_ccw's order, c_k = 0 unpaired, else 1 + the
+// shared side's place in the face counted from the corner's incoming halfedge + 4 if the bow tie
+// starts in face k. Computed once, from credit_from_corners itself.
+const std::vector<unsigned char>& grid_sites() {
+  static const std::vector<unsigned char> table = [] {
     Mesh grid;
     std::vector<Vertex> points;
     for (int y = 0; y < 3; ++y)
@@ -122,9 +124,9 @@ const std::vector<signed char>& grid_credits() {
     const Vertex centre = points[4];
     std::vector<Halfedge> corners;
     incoming_ccw(grid, centre, corners);
-    std::vector<signed char> credits(9 * 9 * 9 * 9, 0);
+    std::vector<unsigned char> sites(9 * 9 * 9 * 9, 0);
     BowTieUp up(grid.number_of_faces());
-    for (std::size_t index = 0; index < credits.size(); ++index) {
+    for (std::size_t index = 0; index < sites.size(); ++index) {
       std::size_t rest = index;
       for (Halfedge corner : corners) {
         const int code = int(rest % 9);
@@ -133,9 +135,16 @@ const std::vector<signed char>& grid_credits() {
         for (int turn = 0; code > 0 && turn < (code - 1) % 4; ++turn) shared = grid.next(shared);
         up[grid.face(corner).idx()] = code == 0 ? Halfedge() : code > 4 ? shared : grid.opposite(shared);
       }
-      credits[index] = static_cast<signed char>(credit_from_corners(grid, up, centre, corners.data()));
+      const int credit = credit_from_corners(grid, up, centre, corners.data());
+      int site = credit, below = 0;
+      for (std::size_t k = 0; k < 4 && credit > 0; ++k) {
+        const Face f = grid.face(corners[k]);
+        if (upper_opposite_corner(grid, f, up[f.idx()]) != centre) continue;
+        if (below++ < 2) site |= 4 << k;
+      }
+      sites[index] = static_cast<unsigned char>(site);
     }
-    return credits;
+    return sites;
   }();
   return table;
 }
@@ -209,6 +218,13 @@ class GlobalPairing {
         corners_of_quad_[at++] = mesh.target(k);
       }
     }
+    slot_in_star_.assign(4 * mesh.number_of_faces(), 0);
+    for (Vertex v : mesh.vertices())
+      for (std::size_t k = 0; may_carry_[v.idx()] == 2 && k < 4; ++k) {
+        const Halfedge corner = corners_of_[first_corner_[v.idx()] + k];
+        slot_in_star_[4 * std::size_t(mesh.face(corner).idx()) + position_[corner.idx()]] =
+            static_cast<unsigned char>(k);
+      }
     open_.assign(mesh.number_of_faces(), 0);
     between_quads_.assign(mesh.number_of_halfedges(), 0);
     for (Halfedge h : mesh.halfedges())
@@ -248,7 +264,11 @@ class GlobalPairing {
     for (Face f : surface_.faces()) paired += this->paired(f) ? 1 : 0;
     return paired;
   }
-  long internally_paired_quads() const { return std::accumulate(credit_.begin(), credit_.end(), 0L); }
+  long internally_paired_quads() const {
+    long credited = 0;
+    for (unsigned char site : site_) credited += credit(site);
+    return credited;
+  }
   // Those of another pairing of the same mesh (through the Mesh: a second caller of the flat
   // connectivity's instance makes GCC stop inlining corner_move into it, 8 % more instructions).
   long internally_paired_quads_of(const BowTieUp& other) const {
@@ -303,20 +323,23 @@ class GlobalPairing {
   // A vertex's credit depends only on the pairing of its own faces: the credits are kept per
   // vertex and a move recounts them only at the corners of the faces it changed.
   const Halfedge* corners_at(Vertex v) const { return &corners_of_[first_corner_[v.idx()]]; }
-  int fresh_credit(Vertex v) const {
-    if (may_carry_[v.idx()] != 2) return credit_from_corners(mesh_, up_, v, corners_at(v));
+  // The site at v: its credit, and where v is like_a_grid which of its faces it credits (as
+  // grid_sites).
+  unsigned char fresh_site(Vertex v) const {
+    if (may_carry_[v.idx()] != 2) return static_cast<unsigned char>(credit_from_corners(mesh_, up_, v, corners_at(v)));
     // Each face's bow tie as seen from its corner at v, then the grid's credit for those four.
     const std::size_t first = first_corner_[v.idx()];
     const Face* faces = &corner_faces_[first];
     const unsigned char* rows = &corner_rows_[first];
     std::size_t index = 0;
     for (int k = 3; k >= 0; --k) index = 9 * index + seen_from_corner[rows[k] + code_[faces[k].idx()]];
-    return grid_credits_[index];
+    return grid_sites_[index];
   }
+  static int credit(unsigned char site) { return site & 3; }
   void count_all_credits() {
-    credit_.assign(surface_.number_of_vertices(), 0);
+    site_.assign(surface_.number_of_vertices(), 0);
     for (Vertex v : surface_.vertices())
-      if (may_carry_[v.idx()]) credit_[v.idx()] = static_cast<signed char>(fresh_credit(v));
+      if (may_carry_[v.idx()]) site_[v.idx()] = fresh_site(v);
   }
   // Grows the stripes of `seeds_` (consumed) into the region.
   // (Function objects forced inline: GCC does not always inline the lambdas into the walk.)
@@ -358,16 +381,16 @@ class GlobalPairing {
         if (vertex_stamp_[v.idx()] == stamp_) continue;
         vertex_stamp_[v.idx()] = stamp_;
         if (!may_carry_[v.idx()]) continue;
-        const int credit = fresh_credit(v);
-        if (credit == credit_[v.idx()]) continue;
-        change.internally_paired += credit - credit_[v.idx()];
-        recounted_.emplace_back(v, static_cast<signed char>(credit));
+        const unsigned char site = fresh_site(v);
+        if (site == site_[v.idx()]) continue;
+        change.internally_paired += credit(site) - credit(site_[v.idx()]);
+        recounted_.emplace_back(v, site);
       }
     }
     return change;
   }
   void keep_recounted_credits() {
-    for (const auto& [v, credit] : recounted_) credit_[v.idx()] = credit;
+    for (const auto& [v, site] : recounted_) site_[v.idx()] = site;
   }
 
   // Keeps the region's new pairing if it is better; else puts back `saved_`.
@@ -478,11 +501,15 @@ class GlobalPairing {
   // Unpaired, or without an internal bow tie at its upper corner.
   bool lost(Face f) {
     if (!is_quad_[f.idx()]) return false;
-    const Halfedge h = up_[f.idx()];
-    if (h == Halfedge()) return true;
-    const Vertex corner = upper_opposite_corner(mesh_, f, h);
-    if (!may_carry_[corner.idx()] || credit_[corner.idx()] == 0) return true;
-    if (credit_[corner.idx()] == 1) return false;  // f is the one quad below
+    const int code = code_[f.idx()];
+    if (code == 0) return true;
+    // upper_opposite_corner: one past the shared side where the bow tie starts, else two.
+    const std::size_t at = 4 * std::size_t(f.idx()) + std::size_t(((code - 1) + 2 - ((code - 1) >> 2)) & 3);
+    const Vertex corner = corners_of_quad_[at];
+    const unsigned char site = site_[corner.idx()];
+    if (!may_carry_[corner.idx()] || credit(site) == 0) return true;
+    if (may_carry_[corner.idx()] == 2) return (site & (4 << slot_in_star_[at])) == 0;
+    if (credit(site) == 1) return false;  // f is the one quad below
     // A site credits the first two quads below it, in incoming_ccw's order: a third is lost too
     // (where two bow ties of one stripe meet head to head).
     int below = 0;
@@ -693,7 +720,7 @@ class GlobalPairing {
     const std::size_t faces = surface_.number_of_faces();
     long paired_total = 0, inner_total = 0;
     for (Face f : surface_.faces()) paired_total += paired(f) ? 1 : 0;
-    for (signed char credit : credit_) inner_total += credit;
+    inner_total = internally_paired_quads();
     const long paired_floor = paired_total;
     long best_inner = inner_total, best_paired = paired_total;
     std::vector<std::pair<Face, Halfedge>> undo;  // changes since the best pairing, in order
@@ -890,13 +917,14 @@ class GlobalPairing {
   std::vector<Face> corner_faces_;          // their faces
   std::vector<unsigned char> corner_rows_;  // 9 x the corner's place in its face: a row of seen_from_corner
   std::vector<unsigned char> code_;         // per face, code_of its bow tie
-  const signed char* grid_credits_ = grid_credits().data();
-  std::vector<unsigned char> position_;    // per halfedge, its place in its face from halfedge(f)
-                                           // may_carry_ 2: a vertex like_a_grid, whose credit the grid's table gives
-  std::vector<std::size_t> first_corner_;  // per vertex, its first in corners_of_
-  std::vector<signed char> credit_;        // per vertex, internal_bow_tie_credit of the current pairing
-  std::vector<std::pair<Vertex, signed char>> recounted_;  // credits a move changed, until it is kept
-  std::vector<std::size_t> changed_at_, tried_at_;         // move counter when a face changed / a ball was tried
+  const unsigned char* grid_sites_ = grid_sites().data();
+  std::vector<unsigned char> slot_in_star_;  // per quad and corner, as across_: the face's place in the corner's star
+  std::vector<unsigned char> position_;      // per halfedge, its place in its face from halfedge(f)
+                                             // may_carry_ 2: a vertex like_a_grid, whose credit the grid's table gives
+  std::vector<std::size_t> first_corner_;    // per vertex, its first in corners_of_
+  std::vector<unsigned char> site_;          // per vertex, fresh_site of the current pairing
+  std::vector<std::pair<Vertex, unsigned char>> recounted_;  // credits a move changed, until it is kept
+  std::vector<std::size_t> changed_at_, tried_at_;           // move counter when a face changed / a ball was tried
   std::size_t move_ = 0;
   std::vector<Face> strip_, back_;  // walk_strip's strip, and one side of it while walking
   std::vector<Halfedge> crossing_, back_entered_, new_pairs_;
