@@ -313,6 +313,12 @@ class GlobalPairing {
     code_[f.idx()] = code_of(f, h);
     open_[f.idx()] = in_region_[f.idx()] && h == Halfedge();
   }
+  // set_up for a face of the region.
+  void set_up_in_region(Face f, Halfedge h) {
+    up_[f.idx()] = h;
+    code_[f.idx()] = code_of(f, h);
+    open_[f.idx()] = h == Halfedge();
+  }
   // 0 unpaired, else 1 + the place of the shared side in f + 4 if the bow tie starts in f.
   unsigned char code_of(Face f, Halfedge h) const {
     if (h == Halfedge()) return 0;
@@ -357,9 +363,18 @@ class GlobalPairing {
   void add_to_region(Face f) {
     if (f == Face() || in_region_[f.idx()] || !is_quad_[f.idx()]) return;
     in_region_[f.idx()] = 1;
-    open_[f.idx()] = !paired(f);
     region_.push_back(f);
-    if (paired(f)) add_to_region(partner(f));
+    if (!paired(f)) {
+      open_[f.idx()] = 1;
+      return;
+    }
+    open_[f.idx()] = 0;
+    // The partner, whose own partner is f (so no deeper).
+    const Face p = partner(f);
+    if (in_region_[p.idx()] || !is_quad_[p.idx()]) return;
+    in_region_[p.idx()] = 1;
+    open_[p.idx()] = 0;
+    region_.push_back(p);
   }
   void clear_region() {
     for (Face f : region_) in_region_[f.idx()] = open_[f.idx()] = 0;
@@ -407,7 +422,7 @@ class GlobalPairing {
     return false;
   }
   void put_back_region() {
-    for (std::size_t i = 0; i < region_.size(); ++i) set_up(region_[i], saved_[i]);
+    for (std::size_t i = 0; i < region_.size(); ++i) set_up_in_region(region_[i], saved_[i]);
   }
   void save_region() {
     saved_.clear();
@@ -466,7 +481,7 @@ class GlobalPairing {
   void regrow_from(std::initializer_list<Halfedge> from) { regrow_from(from.begin(), from.end()); }
   template <class Iterator>
   void regrow_from(Iterator begin, Iterator end) {
-    for (Face f : region_) set_up(f, Halfedge());
+    for (Face f : region_) set_up_in_region(f, Halfedge());
     seeds_.clear();
     for (Iterator h = begin; h != end; ++h)
       for (Halfedge w : {step_up(mesh_, *h), step_down(mesh_, *h), stripe_left(mesh_, *h), stripe_right(mesh_, *h)})
@@ -678,7 +693,7 @@ class GlobalPairing {
       return false;
     }
     save_region();
-    for (Face g : region_) set_up(g, Halfedge());
+    for (Face g : region_) set_up_in_region(g, Halfedge());
     for (Halfedge c : new_pairs_)
       if (can_pair_in_region(c)) pair(oriented(c));
     pair_leftovers();
