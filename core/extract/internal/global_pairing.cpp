@@ -259,6 +259,12 @@ class GlobalPairing {
   }
 
   const GlobalPairingStats& stats() const { return stats_; }
+  KeptCounts kept_counts() {
+    KeptCounts counts;
+    for (Vertex v : surface_.vertices()) counts.credit.push_back(credit(site_[v.idx()]));
+    for (Face f : surface_.faces()) counts.lost.push_back(lost(f) ? 1 : 0);
+    return counts;
+  }
   long paired_quads() const {
     long paired = 0;
     for (Face f : surface_.faces()) paired += this->paired(f) ? 1 : 0;
@@ -956,6 +962,11 @@ int internal_bow_tie_credit(const Mesh& mesh, const BowTieUp& up, Vertex v, std:
   incoming_ccw(mesh, v, corners);
   if (corners.size() != 4 || mesh.is_border(v)) return 0;  // interior, valence 4
   return credit_from_corners(mesh, up, v, corners.data());
+}
+
+KeptCounts kept_counts(const Mesh& mesh, const BowTieUp& up) {
+  BowTieUp copy = up;
+  return GlobalPairing(mesh, copy).kept_counts();
 }
 
 GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals,

@@ -51,4 +51,13 @@ GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, cons
 // `corners` is scratch space.
 int internal_bow_tie_credit(const Mesh& mesh, const BowTieUp& up, Vertex v, std::vector<Halfedge>& corners);
 
+// The counts the search keeps for `up`, where a vertex whose star is a 2 x 2 grid takes its
+// credit from a table and lost quads are read from the credited faces kept per vertex: for tests
+// against internal_bow_tie_credit and the direct count.
+struct KeptCounts {
+  std::vector<int> credit;  // per vertex, its internal bow tie credit
+  std::vector<char> lost;   // per face: a quad unpaired, or not credited by the site at its upper corner
+};
+KeptCounts kept_counts(const Mesh& mesh, const BowTieUp& up);
+
 }  // namespace auxmesh::internal

@@ -16,6 +16,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -112,6 +113,72 @@ TEST(GlobalPairing, vertex_credits_add_up_to_the_internally_paired_count) {
     for (Vertex v : quads.vertices()) credited += std::size_t(internal::internal_bow_tie_credit(quads, up, v, scratch));
     EXPECT_EQ(credited, pairing.counts().internally_paired_quads) << name;
   }
+}
+
+// lost() as the search counted it before the kept tables: unpaired, or not one of the first two
+// quads below the internal bow tie at its upper opposite corner.
+bool lost_by_walking(const Mesh& quads, const internal::BowTieUp& up, Face f) {
+  if (quads.degree(f) != 4) return false;
+  const Halfedge h = up[f.idx()];
+  if (h == Halfedge()) return true;
+  const auto upper = [&](Face g) {
+    const Halfedge u = up[g.idx()];
+    return quads.face(u) == g ? quads.target(quads.next(u)) : quads.source(quads.prev(quads.opposite(u)));
+  };
+  const Vertex corner = upper(f);
+  std::vector<Halfedge> corners;
+  if (internal::internal_bow_tie_credit(quads, up, corner, corners) == 0) return true;
+  int below = 0;
+  for (Halfedge k : corners) {
+    const Face g = quads.face(k);
+    if (upper(g) != corner) continue;
+    if (g == f) return below >= 2;
+    ++below;
+  }
+  return false;
+}
+
+// The search keeps each vertex's credit, from a table where its star is a 2 x 2 grid, and which
+// quads each site credits: both agree with the direct count on random meshes (singular vertices,
+// borders, several components) under greedy pairings and under the same with random bow ties
+// turned around or taken apart, so that every way of pairing a grid star's faces occurs.
+TEST(GlobalPairing, kept_credits_and_lost_quads_agree_with_the_direct_count) {
+  std::size_t sites = 0, lost_quads = 0;
+  for (std::uint64_t seed = 0; seed < 150; ++seed) {
+    const test::RandomQuadMesh random = test::random_quad_mesh(seed, 200);
+    SCOPED_TRACE(random.description);
+    Mesh quads = build_checked_mesh(random.soup, random.description);
+    PairingOptions options;
+    options.method = PairingMethod::greedy;
+    options.seed = seed;
+    const Pairing greedy = find_bow_tie_pairing(quads, options);
+    std::mt19937_64 rng(seed);
+    for (int variant = 0; variant < 3; ++variant) {
+      internal::BowTieUp up(quads.number_of_faces());
+      for (Face f : quads.faces()) up[f.idx()] = greedy.up(f);
+      for (Face f : quads.faces()) {  // variant 0: as found; 1: a third turned; 2: also a third apart
+        const Halfedge h = up[f.idx()];
+        if (variant == 0 || h == Halfedge() || quads.face(h) != f) continue;
+        const Face other = quads.face(quads.opposite(h));
+        if (rng() % 3 == 0) up[f.idx()] = up[other.idx()] = quads.opposite(h);
+        if (variant == 2 && rng() % 3 == 0) up[f.idx()] = up[other.idx()] = Halfedge();
+      }
+      const internal::KeptCounts kept = internal::kept_counts(quads, up);
+      std::vector<Halfedge> scratch;
+      for (Vertex v : quads.vertices()) {
+        const int credit = internal::internal_bow_tie_credit(quads, up, v, scratch);
+        ASSERT_EQ(kept.credit[v.idx()], credit) << "vertex " << v.idx() << ", variant " << variant;
+        sites += credit > 0 ? 1 : 0;
+      }
+      for (Face f : quads.faces()) {
+        ASSERT_EQ(bool(kept.lost[f.idx()]), lost_by_walking(quads, up, f))
+            << "face " << f.idx() << ", variant " << variant;
+        lost_quads += kept.lost[f.idx()] ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(sites, 1000u);  // the meshes are not all singular
+  EXPECT_GT(lost_quads, 1000u);
 }
 
 TEST(GlobalPairing, same_seed_same_pairing) {
