@@ -29,9 +29,9 @@
 #include "core/extract/internal/stripe_walk.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <memory>
 #include <numeric>
 #include <random>
@@ -92,6 +92,85 @@ int credit_from_corners(const M& mesh, const BowTieUp& up, Vertex v, const Halfe
   return 0;
 }
 
+// Whether the star of v (its four faces, `corners` as incoming_ccw lists them) is a 2 x 2 grid:
+// four quads with nine distinct corners. Then credit_from_corners at v depends only on how each
+// face is paired relative to its corner at v: which of its sides is shared, counted from the
+// corner, and whether the bow tie starts in that face.
+bool like_a_grid(const Mesh& mesh, const std::vector<Halfedge>& corners) {
+  std::vector<Vertex> star;
+  for (Halfedge k : corners) {
+    if (mesh.degree(mesh.face(k)) != 4) return false;
+    for (Vertex w : mesh.vertices_around_face(k)) star.push_back(w);
+  }
+  std::sort(star.begin(), star.end());
+  return std::unique(star.begin(), star.end()) - star.begin() == 9;
+}
+
+// The site at the centre of a 2 x 2 grid for every pairing of its four faces: its credit
+// (credit_from_corners) in bits 0-1, and bit 2 + k set where face k is one of the quads it
+// credits (the first two below it in incoming_ccw's order, as GlobalPairing::lost counts them).
+// Index: sum of 9^k c_k over the faces k in incoming_ccw's order, c_k = 0 unpaired, else 1 + the
+// shared side's place in the face counted from the corner's incoming halfedge + 4 if the bow tie
+// starts in face k. Computed once, from credit_from_corners itself.
+const std::vector<unsigned char>& grid_sites() {
+  static const std::vector<unsigned char> table = [] {
+    Mesh grid;
+    std::vector<Vertex> points;
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) points.push_back(grid.add_vertex(Point(x, y, 0)));
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x)
+        grid.add_face(points[3 * y + x], points[3 * y + x + 1], points[3 * y + x + 4], points[3 * y + x + 3]);
+    const Vertex centre = points[4];
+    std::vector<Halfedge> corners;
+    incoming_ccw(grid, centre, corners);
+    std::vector<unsigned char> sites(9 * 9 * 9 * 9, 0);
+    BowTieUp up(grid.number_of_faces());
+    for (std::size_t index = 0; index < sites.size(); ++index) {
+      std::size_t rest = index;
+      for (Halfedge corner : corners) {
+        const int code = int(rest % 9);
+        rest /= 9;
+        Halfedge shared = corner;  // the side `code` places on from the corner
+        for (int turn = 0; code > 0 && turn < (code - 1) % 4; ++turn) shared = grid.next(shared);
+        up[grid.face(corner).idx()] = code == 0 ? Halfedge() : code > 4 ? shared : grid.opposite(shared);
+      }
+      const int credit = credit_from_corners(grid, up, centre, corners.data());
+      int site = credit, below = 0;
+      for (std::size_t k = 0; k < 4 && credit > 0; ++k) {
+        const Face f = grid.face(corners[k]);
+        if (upper_opposite_corner(grid, f, up[f.idx()]) != centre) continue;
+        if (below++ < 2) site |= 4 << k;
+      }
+      sites[index] = static_cast<unsigned char>(site);
+    }
+    return sites;
+  }();
+  return table;
+}
+
+// A face's code (GlobalPairing::code_of) as seen from one of its corners, the grid_credits
+// index digit: row 9 x the corner's place in the face, column the code.
+constexpr std::array<unsigned char, 36> seen_from_corner = [] {
+  std::array<unsigned char, 36> seen{};
+  for (int place = 0; place < 4; ++place)
+    for (int code = 1; code < 9; ++code)
+      seen[std::size_t(9 * place + code)] = static_cast<unsigned char>(1 + ((code - 1 - place) & 3) + ((code - 1) & 4));
+  return seen;
+}();
+
+// The four entries of quad f in a per-quad array of four.
+template <class T>
+struct QuadSides {
+  const T* first;
+  const T* begin() const { return first; }
+  const T* end() const { return first + 4; }
+};
+template <class T>
+QuadSides<T> quad_sides(const std::vector<T>& per_quad, Face f) {
+  return {per_quad.data() + 4 * std::size_t(f.idx())};
+}
+
 class GlobalPairing {
  public:
   GlobalPairing(const Mesh& mesh, BowTieUp& up)
@@ -111,15 +190,50 @@ class GlobalPairing {
     // Their four corners are listed once, and each one's credit is kept for the current pairing.
     may_carry_.assign(mesh.number_of_vertices(), 0);
     first_corner_.assign(mesh.number_of_vertices(), 0);
+    position_.assign(mesh.number_of_halfedges(), 0);
+    for (Face f : mesh.faces()) {
+      unsigned char at = 0;
+      for (Halfedge k : mesh.halfedges_around_face(mesh.halfedge(f))) position_[k.idx()] = at++;
+    }
     std::vector<Halfedge> around;
     for (Vertex v : mesh.vertices()) {
       if (mesh.is_border(v)) continue;
       incoming_ccw(mesh, v, around);
       if (around.size() != 4) continue;
-      may_carry_[v.idx()] = 1;
+      may_carry_[v.idx()] = like_a_grid(mesh, around) ? 2 : 1;
       first_corner_[v.idx()] = corners_of_.size();
       corners_of_.insert(corners_of_.end(), around.begin(), around.end());
+      for (Halfedge k : around) {
+        corner_faces_.push_back(mesh.face(k));
+        corner_rows_.push_back(static_cast<unsigned char>(9 * position_[k.idx()]));
+      }
     }
+    across_.assign(4 * mesh.number_of_faces(), Face());
+    corners_of_quad_.assign(4 * mesh.number_of_faces(), Vertex());
+    for (Face f : mesh.faces()) {
+      if (!is_quad_[f.idx()]) continue;
+      std::size_t at = 4 * f.idx();
+      for (Halfedge k : mesh.halfedges_around_face(mesh.halfedge(f))) {
+        if (!mesh.is_border(mesh.opposite(k))) across_[at] = mesh.face(mesh.opposite(k));
+        corners_of_quad_[at++] = mesh.target(k);
+      }
+    }
+    slot_in_star_.assign(4 * mesh.number_of_faces(), 0);
+    for (Vertex v : mesh.vertices())
+      for (std::size_t k = 0; may_carry_[v.idx()] == 2 && k < 4; ++k) {
+        const Halfedge corner = corners_of_[first_corner_[v.idx()] + k];
+        slot_in_star_[4 * std::size_t(mesh.face(corner).idx()) + position_[corner.idx()]] =
+            static_cast<unsigned char>(k);
+      }
+    open_.assign(mesh.number_of_faces(), 0);
+    between_quads_.assign(mesh.number_of_halfedges(), 0);
+    for (Halfedge h : mesh.halfedges())
+      if (!mesh.is_border(h) && !mesh.is_border(mesh.opposite(h))) {
+        const Face q = mesh.face(h), r = mesh.face(mesh.opposite(h));
+        between_quads_[h.idx()] = q != r && is_quad_[q.idx()] && is_quad_[r.idx()];
+      }
+    code_.resize(mesh.number_of_faces());
+    for (Face f : mesh.faces()) code_[f.idx()] = code_of(f, up_[f.idx()]);
     count_all_credits();
   }
 
@@ -145,12 +259,22 @@ class GlobalPairing {
   }
 
   const GlobalPairingStats& stats() const { return stats_; }
+  KeptCounts kept_counts() {
+    KeptCounts counts;
+    for (Vertex v : surface_.vertices()) counts.credit.push_back(credit(site_[v.idx()]));
+    for (Face f : surface_.faces()) counts.lost.push_back(lost(f) ? 1 : 0);
+    return counts;
+  }
   long paired_quads() const {
     long paired = 0;
     for (Face f : surface_.faces()) paired += this->paired(f) ? 1 : 0;
     return paired;
   }
-  long internally_paired_quads() const { return std::accumulate(credit_.begin(), credit_.end(), 0L); }
+  long internally_paired_quads() const {
+    long credited = 0;
+    for (unsigned char site : site_) credited += credit(site);
+    return credited;
+  }
   // Those of another pairing of the same mesh (through the Mesh: a second caller of the flat
   // connectivity's instance makes GCC stop inlining corner_move into it, 8 % more instructions).
   long internally_paired_quads_of(const BowTieUp& other) const {
@@ -177,38 +301,89 @@ class GlobalPairing {
     const Halfedge o = mesh_.opposite(h);
     return mesh_.is_border(o) ? Face() : mesh_.face(o);
   }
+  // Whether h joins two distinct unpaired quads of the region.
   [[gnu::always_inline]] bool can_pair_in_region(Halfedge h) const {
-    if (h == Halfedge() || mesh_.is_border(h) || mesh_.is_border(mesh_.opposite(h))) return false;
-    const Face q = mesh_.face(h), r = mesh_.face(mesh_.opposite(h));
-    return q != r && in_region_[q.idx()] && in_region_[r.idx()] && is_quad_[q.idx()] && is_quad_[r.idx()] &&
-           !paired(q) && !paired(r);
+    return h != Halfedge() && between_quads_[h.idx()] && open_[mesh_.face(h).idx()] &&
+           open_[mesh_.face(mesh_.opposite(h)).idx()];
   }
-  void pair(Halfedge h) { up_[mesh_.face(h).idx()] = up_[mesh_.face(mesh_.opposite(h)).idx()] = h; }
+  [[gnu::always_inline]] void pair(Halfedge h) {
+    const Face q = mesh_.face(h), r = mesh_.face(mesh_.opposite(h));
+    up_[q.idx()] = up_[r.idx()] = h;
+    open_[q.idx()] = open_[r.idx()] = 0;
+    code_[q.idx()] = static_cast<unsigned char>(5 + position_[h.idx()]);
+    code_[r.idx()] = static_cast<unsigned char>(1 + position_[mesh_.opposite(h).idx()]);
+  }
+  // Every change of the pairing goes through pair() or set_up(), which keep code_ with up_.
+  void set_up(Face f, Halfedge h) {
+    up_[f.idx()] = h;
+    code_[f.idx()] = code_of(f, h);
+    open_[f.idx()] = in_region_[f.idx()] && h == Halfedge();
+  }
+  // set_up for a face of the region.
+  void set_up_in_region(Face f, Halfedge h) {
+    up_[f.idx()] = h;
+    code_[f.idx()] = code_of(f, h);
+    open_[f.idx()] = h == Halfedge();
+  }
+  // 0 unpaired, else 1 + the place of the shared side in f + 4 if the bow tie starts in f.
+  unsigned char code_of(Face f, Halfedge h) const {
+    if (h == Halfedge()) return 0;
+    const bool starts = mesh_.face(h) == f;
+    return static_cast<unsigned char>(1 + position_[(starts ? h : mesh_.opposite(h)).idx()] + (starts ? 4 : 0));
+  }
 
   // A vertex's credit depends only on the pairing of its own faces: the credits are kept per
   // vertex and a move recounts them only at the corners of the faces it changed.
   const Halfedge* corners_at(Vertex v) const { return &corners_of_[first_corner_[v.idx()]]; }
-  int fresh_credit(Vertex v) const { return credit_from_corners(mesh_, up_, v, corners_at(v)); }
+  // The site at v: its credit, and where v is like_a_grid which of its faces it credits (as
+  // grid_sites).
+  unsigned char fresh_site(Vertex v) const {
+    if (may_carry_[v.idx()] != 2) return static_cast<unsigned char>(credit_from_corners(mesh_, up_, v, corners_at(v)));
+    // Each face's bow tie as seen from its corner at v, then the grid's credit for those four.
+    const std::size_t first = first_corner_[v.idx()];
+    const Face* faces = &corner_faces_[first];
+    const unsigned char* rows = &corner_rows_[first];
+    std::size_t index = 0;
+    for (int k = 3; k >= 0; --k) index = 9 * index + seen_from_corner[rows[k] + code_[faces[k].idx()]];
+    return grid_sites_[index];
+  }
+  static int credit(unsigned char site) { return site & 3; }
   void count_all_credits() {
-    credit_.assign(surface_.number_of_vertices(), 0);
+    site_.assign(surface_.number_of_vertices(), 0);
     for (Vertex v : surface_.vertices())
-      if (may_carry_[v.idx()]) credit_[v.idx()] = static_cast<signed char>(fresh_credit(v));
+      if (may_carry_[v.idx()]) site_[v.idx()] = fresh_site(v);
   }
   // Grows the stripes of `seeds_` (consumed) into the region.
-  void grow() {
-    grow_stripes(
-        mesh_, seeds_, [this](Halfedge h) { return can_pair_in_region(h); }, [this](Halfedge h) { pair(h); }, stripe_);
-  }
+  // (Function objects forced inline: GCC does not always inline the lambdas into the walk.)
+  struct CanPairInRegion {
+    const GlobalPairing* search;
+    [[gnu::always_inline]] bool operator()(Halfedge h) const { return search->can_pair_in_region(h); }
+  };
+  struct Pair {
+    GlobalPairing* search;
+    [[gnu::always_inline]] void operator()(Halfedge h) const { search->pair(h); }
+  };
+  [[gnu::flatten]] void grow() { grow_stripes(mesh_, seeds_, CanPairInRegion{this}, Pair{this}, stripe_); }
 
   // The region: faces with their partners, so that unpairing it leaves no half bow tie behind.
   void add_to_region(Face f) {
     if (f == Face() || in_region_[f.idx()] || !is_quad_[f.idx()]) return;
     in_region_[f.idx()] = 1;
     region_.push_back(f);
-    if (paired(f)) add_to_region(partner(f));
+    if (!paired(f)) {
+      open_[f.idx()] = 1;
+      return;
+    }
+    open_[f.idx()] = 0;
+    // The partner, whose own partner is f (so no deeper).
+    const Face p = partner(f);
+    if (in_region_[p.idx()] || !is_quad_[p.idx()]) return;
+    in_region_[p.idx()] = 1;
+    open_[p.idx()] = 0;
+    region_.push_back(p);
   }
   void clear_region() {
-    for (Face f : region_) in_region_[f.idx()] = 0;
+    for (Face f : region_) in_region_[f.idx()] = open_[f.idx()] = 0;
     region_.clear();
   }
 
@@ -223,21 +398,20 @@ class GlobalPairing {
       const Face f = region_[i];
       if (up_[f.idx()] == saved_[i]) continue;
       change.paired += long(paired(f)) - long(saved_[i] != Halfedge());
-      for (Halfedge k : mesh_.halfedges_around_face(f)) {
-        const Vertex v = mesh_.target(k);
+      for (const Vertex v : quad_sides(corners_of_quad_, f)) {
         if (vertex_stamp_[v.idx()] == stamp_) continue;
         vertex_stamp_[v.idx()] = stamp_;
         if (!may_carry_[v.idx()]) continue;
-        const int credit = fresh_credit(v);
-        if (credit == credit_[v.idx()]) continue;
-        change.internally_paired += credit - credit_[v.idx()];
-        recounted_.emplace_back(v, static_cast<signed char>(credit));
+        const unsigned char site = fresh_site(v);
+        if (site == site_[v.idx()]) continue;
+        change.internally_paired += credit(site) - credit(site_[v.idx()]);
+        recounted_.emplace_back(v, site);
       }
     }
     return change;
   }
   void keep_recounted_credits() {
-    for (const auto& [v, credit] : recounted_) credit_[v.idx()] = credit;
+    for (const auto& [v, site] : recounted_) site_[v.idx()] = site;
   }
 
   // Keeps the region's new pairing if it is better; else puts back `saved_`.
@@ -250,8 +424,11 @@ class GlobalPairing {
       for (Face f : region_) changed_at_[f.idx()] = move_;
       return true;
     }
-    for (std::size_t i = 0; i < region_.size(); ++i) up_[region_[i].idx()] = saved_[i];
+    put_back_region();
     return false;
+  }
+  void put_back_region() {
+    for (std::size_t i = 0; i < region_.size(); ++i) set_up_in_region(region_[i], saved_[i]);
   }
   void save_region() {
     saved_.clear();
@@ -280,13 +457,13 @@ class GlobalPairing {
       // one: not worth counting.
       if (2 * region_.size() <= surface_.number_of_faces()) {
         save_region();
-        for (Face f : region_) up_[f.idx()] = proposal[f.idx()];
+        for (Face f : region_) set_up(f, proposal[f.idx()]);
         keep_if_better();
       }
       done.insert(done.end(), region_.begin(), region_.end());  // marked until the sweep ends
       region_.clear();
     }
-    for (Face f : done) in_region_[f.idx()] = 0;
+    for (Face f : done) in_region_[f.idx()] = open_[f.idx()] = 0;
   }
 
   // The bow ties just outside the region, one halfedge each, in the order met (in `around_`, kept
@@ -296,8 +473,7 @@ class GlobalPairing {
     around.clear();
     ++stamp_;
     for (Face f : region_)
-      for (Halfedge k : mesh_.halfedges_around_face(f)) {
-        const Face n = neighbour(k);
+      for (const Face n : quad_sides(across_, f)) {
         if (n == Face() || in_region_[n.idx()] || !paired(n)) continue;
         const Halfedge h = up_[n.idx()];
         if (edge_stamp_[mesh_.edge(h).idx()] == stamp_) continue;
@@ -311,7 +487,7 @@ class GlobalPairing {
   void regrow_from(std::initializer_list<Halfedge> from) { regrow_from(from.begin(), from.end()); }
   template <class Iterator>
   void regrow_from(Iterator begin, Iterator end) {
-    for (Face f : region_) up_[f.idx()] = Halfedge();
+    for (Face f : region_) set_up_in_region(f, Halfedge());
     seeds_.clear();
     for (Iterator h = begin; h != end; ++h)
       for (Halfedge w : {step_up(mesh_, *h), step_down(mesh_, *h), stripe_left(mesh_, *h), stripe_right(mesh_, *h)})
@@ -337,7 +513,8 @@ class GlobalPairing {
       for (Halfedge k : mesh_.halfedges_around_face(q))
         if (chosen == Halfedge() && can_pair_in_region(k)) chosen = k;
       if (chosen == Halfedge()) continue;
-      seeds_.assign(1, chosen);
+      seeds_.clear();
+      seeds_.push_back(chosen);
       grow();
     }
   }
@@ -345,10 +522,15 @@ class GlobalPairing {
   // Unpaired, or without an internal bow tie at its upper corner.
   bool lost(Face f) {
     if (!is_quad_[f.idx()]) return false;
-    const Halfedge h = up_[f.idx()];
-    if (h == Halfedge()) return true;
-    const Vertex corner = upper_opposite_corner(mesh_, f, h);
-    if (!may_carry_[corner.idx()] || credit_[corner.idx()] == 0) return true;
+    const int code = code_[f.idx()];
+    if (code == 0) return true;
+    // upper_opposite_corner: one past the shared side where the bow tie starts, else two.
+    const std::size_t at = 4 * std::size_t(f.idx()) + std::size_t(((code - 1) + 2 - ((code - 1) >> 2)) & 3);
+    const Vertex corner = corners_of_quad_[at];
+    const unsigned char site = site_[corner.idx()];
+    if (!may_carry_[corner.idx()] || credit(site) == 0) return true;
+    if (may_carry_[corner.idx()] == 2) return (site & (4 << slot_in_star_[at])) == 0;
+    if (credit(site) == 1) return false;  // f is the one quad below
     // A site credits the first two quads below it, in incoming_ccw's order: a third is lost too
     // (where two bow ties of one stripe meet head to head).
     int below = 0;
@@ -376,8 +558,7 @@ class GlobalPairing {
     for (int step = 0; step < radius; ++step) {
       next_ring_.clear();
       for (Face f : ring_)
-        for (Halfedge k : mesh_.halfedges_around_face(f)) {
-          const Face n = neighbour(k);
+        for (const Face n : quad_sides(across_, f)) {
           if (n == Face() || in_region_[n.idx()] || !is_quad_[n.idx()]) continue;
           const std::size_t size = region_.size();
           add_to_region(n);
@@ -391,8 +572,7 @@ class GlobalPairing {
   bool changed_since_tried(Face center) const {
     for (Face f : region_) {
       if (changed_at_[f.idx()] >= tried_at_[center.idx()]) return true;
-      for (Halfedge k : mesh_.halfedges_around_face(f)) {
-        const Face n = neighbour(k);
+      for (const Face n : quad_sides(across_, f)) {
         if (n != Face() && changed_at_[n.idx()] >= tried_at_[center.idx()]) return true;
       }
     }
@@ -519,7 +699,7 @@ class GlobalPairing {
       return false;
     }
     save_region();
-    for (Face g : region_) up_[g.idx()] = Halfedge();
+    for (Face g : region_) set_up_in_region(g, Halfedge());
     for (Halfedge c : new_pairs_)
       if (can_pair_in_region(c)) pair(oriented(c));
     pair_leftovers();
@@ -561,7 +741,7 @@ class GlobalPairing {
     const std::size_t faces = surface_.number_of_faces();
     long paired_total = 0, inner_total = 0;
     for (Face f : surface_.faces()) paired_total += paired(f) ? 1 : 0;
-    for (signed char credit : credit_) inner_total += credit;
+    inner_total = internally_paired_quads();
     const long paired_floor = paired_total;
     long best_inner = inner_total, best_paired = paired_total;
     std::vector<std::pair<Face, Halfedge>> undo;  // changes since the best pairing, in order
@@ -612,7 +792,7 @@ class GlobalPairing {
       consider(temperature, rng, unit, paired_total, inner_total, paired_floor, best_inner, best_paired, undo);
       clear_region();
     }
-    for (auto it = undo.rbegin(); it != undo.rend(); ++it) up_[it->first.idx()] = it->second;
+    for (auto it = undo.rbegin(); it != undo.rend(); ++it) set_up(it->first, it->second);
     ++move_;
     for (const auto& [f, h] : undo) changed_at_[f.idx()] = move_;
     count_all_credits();
@@ -646,7 +826,7 @@ class GlobalPairing {
       }
       return;
     }
-    for (std::size_t i = 0; i < region_.size(); ++i) up_[region_[i].idx()] = saved_[i];
+    put_back_region();
   }
 
   // A bow tie credits the quads below an internal bow tie along its orientation; where stripes
@@ -743,15 +923,29 @@ class GlobalPairing {
   BowTieUp& up_;
   GlobalPairingStats stats_;
   std::vector<char> is_quad_, in_region_, may_carry_;
-  std::vector<int> domain_;  // per face, as phase_domains() last labelled them
+  // Per quad, in the order of its halfedges from halfedge(f): the faces across its sides (null at
+  // the border) and the sides' targets; the loops over a region's quads read these instead of
+  // walking each face's halfedges.
+  std::vector<Face> across_;
+  std::vector<Vertex> corners_of_quad_;
+  std::vector<char> open_;           // per face: in the region and unpaired (region faces are quads)
+  std::vector<char> between_quads_;  // per halfedge: its edge joins two distinct quads
+  std::vector<int> domain_;          // per face, as phase_domains() last labelled them
   std::vector<Face> region_, ring_, next_ring_;
   std::vector<Halfedge> saved_, turned_, around_, stripe_;
-  std::deque<Halfedge> seeds_;
-  std::vector<Halfedge> corners_of_;                       // four per vertex that may carry, in incoming_ccw's order
-  std::vector<std::size_t> first_corner_;                  // per vertex, its first in corners_of_
-  std::vector<signed char> credit_;                        // per vertex, internal_bow_tie_credit of the current pairing
-  std::vector<std::pair<Vertex, signed char>> recounted_;  // credits a move changed, until it is kept
-  std::vector<std::size_t> changed_at_, tried_at_;         // move counter when a face changed / a ball was tried
+  HalfedgeQueue seeds_;
+  std::vector<Halfedge> corners_of_;        // four per vertex that may carry, in incoming_ccw's order
+  std::vector<Face> corner_faces_;          // their faces
+  std::vector<unsigned char> corner_rows_;  // 9 x the corner's place in its face: a row of seen_from_corner
+  std::vector<unsigned char> code_;         // per face, code_of its bow tie
+  const unsigned char* grid_sites_ = grid_sites().data();
+  std::vector<unsigned char> slot_in_star_;  // per quad and corner, as across_: the face's place in the corner's star
+  std::vector<unsigned char> position_;      // per halfedge, its place in its face from halfedge(f)
+                                             // may_carry_ 2: a vertex like_a_grid, whose credit the grid's table gives
+  std::vector<std::size_t> first_corner_;    // per vertex, its first in corners_of_
+  std::vector<unsigned char> site_;          // per vertex, fresh_site of the current pairing
+  std::vector<std::pair<Vertex, unsigned char>> recounted_;  // credits a move changed, until it is kept
+  std::vector<std::size_t> changed_at_, tried_at_;           // move counter when a face changed / a ball was tried
   std::size_t move_ = 0;
   std::vector<Face> strip_, back_;  // walk_strip's strip, and one side of it while walking
   std::vector<Halfedge> crossing_, back_entered_, new_pairs_;
@@ -768,6 +962,11 @@ int internal_bow_tie_credit(const Mesh& mesh, const BowTieUp& up, Vertex v, std:
   incoming_ccw(mesh, v, corners);
   if (corners.size() != 4 || mesh.is_border(v)) return 0;  // interior, valence 4
   return credit_from_corners(mesh, up, v, corners.data());
+}
+
+KeptCounts kept_counts(const Mesh& mesh, const BowTieUp& up) {
+  BowTieUp copy = up;
+  return GlobalPairing(mesh, copy).kept_counts();
 }
 
 GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals,
