@@ -338,6 +338,7 @@ Frame make_frame(const Mesh& mesh) {
   // stays strut_thickness/2 away from each facet's plane on average (Blender's "even thickness").
   frame.vertex_normal.assign(n, Vector(0, 0, 0));
   frame.mitre.assign(n, 1.0);
+  std::vector<Vertex> on_border_lines;
   for (Vertex v : mesh.vertices()) {
     if (facets[v].empty()) continue;
     Vector sum(0, 0, 0);
@@ -352,6 +353,28 @@ Frame make_frame(const Mesh& mesh) {
     for (const auto& [angle, facet_normal] : facets[v]) cosine += angle * (normal * facet_normal);
     cosine = angle_sum > 0 ? cosine / angle_sum : 1.0;
     frame.mitre[v] = cosine > 1.0 / max_mitre ? std::max(1.0, 1.0 / cosine) : max_mitre;
+    if (mesh.is_border(v) && mesh.degree(v) == 2 && angle_sum > std::numbers::pi / 2) on_border_lines.push_back(v);
+  }
+  // A border vertex with one face whose corner there is obtuse lies on the border between its two
+  // neighbours, and that face's plane near it is spanned by two edges closer to a line than to a
+  // right angle: the border's bending out of the surface sets it more than the surface does (its
+  // osculating plane, for the thin gap triangle at a border vertex whose two neighbours slid along
+  // the border's input edges: 60 degrees off the faces beside it on the hand at starts = 4). Walls
+  // along that normal cross the cap of the face next to it, a few hundredths of a millimetre away,
+  // at any thickness. Such a vertex takes its neighbours' normals (and mitre 1), as the surface
+  // turns from one to the other along its border edges. Neighbours that are such vertices too
+  // (still their own face's normal here) are left out.
+  std::vector<bool> on_border_line(n, false);
+  for (Vertex v : on_border_lines) on_border_line[v] = true;
+  std::vector<Vector> from_neighbours(on_border_lines.size(), Vector(0, 0, 0));
+  for (std::size_t i = 0; i < on_border_lines.size(); ++i)
+    for (Vertex u : CGAL::vertices_around_target(mesh.halfedge(on_border_lines[i]), mesh))
+      if (!on_border_line[u]) from_neighbours[i] = from_neighbours[i] + frame.vertex_normal[u];
+  for (std::size_t i = 0; i < on_border_lines.size(); ++i) {
+    const Vertex v = on_border_lines[i];
+    if (!(from_neighbours[i] * frame.vertex_normal[v] > 0)) continue;  // none, or against its face
+    frame.vertex_normal[v] = unit(from_neighbours[i]);
+    frame.mitre[v] = 1.0;
   }
   return frame;
 }

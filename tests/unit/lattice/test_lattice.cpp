@@ -306,5 +306,44 @@ TEST(Lattice, filled_caps_cut_no_sliver_at_flat_corners) {
   }
 }
 
+// The thin gap triangle at a border vertex whose two neighbours slid along the border's input
+// edges (hand_lowres_quadriflow at starts = 4, vertex 4930: a corner of 169 degrees, 0.02 mm
+// from the edge it shares with a gap quad): its three corners lie along the border, so its
+// plane is the border's osculating plane, here tilted out of the surface by lifting the vertex.
+// With that plane as the vertex's normal, the border struts there cross the quad's next to it.
+// Generated: a curved 4 x 2 grid of 2 mm quads, the triangle on the border edge of its second
+// quad, its apex h out of the edge's line in the surface and lifted by h tan(tilt) off it.
+TEST(Lattice, border_vertex_of_one_thin_triangle_offsets_along_the_surface) {
+  std::size_t failed = 0, cases = 0;
+  for (int i = 0; i < 120; ++i) {
+    const double h = 0.01 + 0.02 * (i % 6), tilt = (20 + 11 * (i % 5)) * std::numbers::pi / 180;
+    const double lift = (i % 2 == 0 ? 1 : -1) * h * std::tan(tilt), slide = 0.15 * ((i / 6) % 7) - 0.45;
+    const double bend = 0.02 + 0.01 * (i % 3), step = 0.8;
+    const auto surface = [&](double x, double y) { return Point(x, y, bend * (x * x - 0.5 * y * y)); };
+    Mesh mesh;
+    std::vector<Vertex> grid;
+    for (int y = 0; y <= 2; ++y)
+      for (int x = 0; x <= 4; ++x) grid.push_back(mesh.add_vertex(surface(step * x, step * y)));
+    const auto at = [&](int x, int y) { return grid[static_cast<std::size_t>(5 * y + x)]; };
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 4; ++x)
+        ASSERT_NE(mesh.add_face(at(x, y), at(x + 1, y), at(x + 1, y + 1), at(x, y + 1)), Face());
+    // The apex: below the edge (outside the border) by h, lifted along the surface's normal there.
+    const Point mid = surface(step * (1.5 + slide), 0);
+    const Vector normal(-2 * bend * step * (1.5 + slide), 0, 1);
+    const Vertex apex =
+        mesh.add_vertex(Point(mid.x(), -h, mid.z()) + lift / std::sqrt(normal.squared_length()) * normal);
+    ASSERT_NE(mesh.add_face(at(1, 0), apex, at(2, 0)), Face());
+    ++cases;
+    try {
+      const LatticeResult result = build_lattice(mesh, local_repairs_only());
+      failed += result.check.printable() && !result.autorefined && !result.locally_wrapped ? 0 : 1;
+    } catch (const TopologyError&) {
+      ++failed;  // the local repairs did not suffice
+    }
+  }
+  EXPECT_EQ(failed, 0u) << "of " << cases;
+}
+
 }  // namespace
 }  // namespace auxmesh
