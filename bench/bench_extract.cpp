@@ -118,9 +118,10 @@ PolygonSoup split_quads(const PolygonSoup& soup) {
   return out;
 }
 
-// The pairing search alone (16 restarts, the default), greedy or global, on a shared mesh split
-// state.range(0) times; counters: the counts and the bound.
-void BM_Pairing(benchmark::State& state, const std::string& name, PairingMethod method) {
+// The pairing search alone (16 restarts, the default), greedy or global (4 starts, the default, or
+// 1 for the _starts1 variants), on a shared mesh split state.range(0) times; counters: the counts
+// and the bound.
+void BM_Pairing(benchmark::State& state, const std::string& name, PairingMethod method, std::size_t starts = 4) {
   const std::filesystem::path file = std::filesystem::path(AUXMESH_SHARED_DATA) / name;
   if (!std::filesystem::exists(file)) {
     state.SkipWithError(("missing " + file.string()).c_str());
@@ -131,6 +132,7 @@ void BM_Pairing(benchmark::State& state, const std::string& name, PairingMethod 
   Mesh quads = build_checked_mesh(soup, name);
   PairingOptions options;
   options.method = method;
+  options.starts = starts;
   PairingResult counts;
   // Every run overwrites the property maps the first one added.
   for (auto _ : state) counts = find_bow_tie_pairing(quads, options).counts();
@@ -145,10 +147,16 @@ BENCHMARK_CAPTURE(BM_Pairing, horse_greedy, std::string("horse_quad.obj"), Pairi
 BENCHMARK_CAPTURE(BM_Pairing, horse_global, std::string("horse_quad.obj"), PairingMethod::global)
     ->DenseRange(0, 3)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pairing, horse_global_starts1, std::string("horse_quad.obj"), PairingMethod::global, 1)
+    ->DenseRange(0, 3)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Pairing, blub_greedy, std::string("blub_quadrangulated.obj"), PairingMethod::greedy)
     ->Arg(0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Pairing, blub_global, std::string("blub_quadrangulated.obj"), PairingMethod::global)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pairing, blub_global_starts1, std::string("blub_quadrangulated.obj"), PairingMethod::global, 1)
     ->Arg(0)
     ->Unit(benchmark::kMillisecond);
 

@@ -181,6 +181,12 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   command.add_option("--seed", p.seed, "seed of the random starts (same seed, same output)")->capture_default_str();
+  command
+      .add_option("--starts", p.starts,
+                  "global: restarts the improvement starts from (the kept one and up to N-1 that internally pair "
+                  "more); 1 is fastest")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   auto* start =
       command.add_option("--start-face", p.start_face, "face index the first search starts from")->check(face_index);
   command.add_option("--pair-face", p.pair_face, "edge neighbour of --start-face to pair it with")
@@ -235,6 +241,7 @@ nlohmann::json extraction_report(const ExtractResult& r) {
           {"flat_corners", geometry.flat_corners.size()},
           {"restarts", r.pairing.restarts},
           {"seed", r.pairing.seed},
+          {"starts", r.pairing.starts},
           {"seconds", r.seconds}};
 }
 

@@ -132,6 +132,7 @@ Pairing find_bow_tie_pairing(Mesh& quads, const PairingOptions& options) {
 
 Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options) {
   if (options.restarts < 1) throw InvalidOptionError("restarts", "`restarts` must be at least 1");
+  if (options.starts < 1) throw InvalidOptionError("starts", "`starts` must be at least 1");
   if (options.pair_face && !options.start_face) throw InvalidOptionError("pair_face", "`pair_face` needs `start_face`");
   PairingSearch search(quads);
   std::mt19937_64 rng(options.seed);
@@ -200,6 +201,7 @@ Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options) {
   }
   best.restarts = options.restarts;
   best.seed = options.seed;
+  best.starts = options.starts;
   best.method = options.method;
   best.greedy_paired_quads = best.paired_quads;
   best.greedy_internally_paired_quads = best.internally_paired_quads;
@@ -208,7 +210,7 @@ Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options) {
   if (options.method == PairingMethod::global && face_count > 0 && best.internally_paired_quads < best.quads) {
     BowTieUp improved = best_up;
     const internal::GlobalPairingStats stats =
-        internal::improve_pairing_globally(quads, improved, runs, {.seed = options.seed});
+        internal::improve_pairing_globally(quads, improved, runs, {.seed = options.seed, .starts = options.starts});
     // Counted again by the same code as the greedy result: the improvement is kept only if it
     // is one by that count too, so global is never below greedy whatever the local search did.
     site_finder.find(improved, sites);

@@ -21,6 +21,10 @@ struct PairingOptions {
   PairingMethod method = PairingMethod::global;  // never fewer paired or internally paired than greedy
   int restarts = 16;       // searches from random starts; the best is kept (none after one that pairs all internally)
   std::uint64_t seed = 1;  // seeds the random starts: same seed, same result
+  // global: strict searches from the kept restart and from up to starts - 1 other restarts that
+  // internally pair more quads; the best is annealed too if it beats the kept one's (never fewer
+  // internally paired quads than starts = 1, nor paired quads than greedy; up to 2.3x its time)
+  std::size_t starts = 4;
   std::optional<std::size_t> start_face;  // first search starts here (face index) if given
   std::optional<std::size_t> pair_face;   // ... paired with this edge neighbour if given
 };
@@ -36,7 +40,8 @@ struct PairingResult {
   std::size_t internal_bow_ties = 0;
   int restarts = 0;
   std::uint64_t seed = 0;
-  int best_restart = 0;  // which restart was kept (0-based)
+  std::size_t starts = 0;  // PairingOptions::starts
+  int best_restart = 0;    // which restart was kept (0-based)
   PairingMethod method = PairingMethod::greedy;
   std::size_t global_moves = 0;  // moves the global pairing kept (0 for greedy)
 };
@@ -48,7 +53,7 @@ const char* to_string(PairingMethod method);
 
 /// Runs the search (and with PairingMethod::global the improvement) and leaves the kept pairing in the property maps of
 /// `quads` (prop::bow_tie_id, prop::bow_tie_up, prop::internally_paired). \pre `quads` is a valid polygon Surface_mesh
-/// (see build_checked_mesh); non-quads stay unpaired. \throws InvalidOptionError naming restarts, start_face or
+/// (see build_checked_mesh); non-quads stay unpaired. \throws InvalidOptionError naming restarts, starts, start_face or
 /// pair_face for a value that is out of
 ///         range, not a quad or not an edge neighbour.
 /// \post the returned handle holds the same pairing; it is valid while `quads` lives and is not changed.

@@ -24,7 +24,7 @@ TEST(CliExtract, writes_the_bow_tie_mesh_and_the_report) {
   EXPECT_NE(result.output.find("paired quads             896 (100.0%)"), std::string::npos) << result.output;
   const nlohmann::json json = nlohmann::json::parse(file_bytes(report));
   for (const char* key : {"quads", "paired_quads", "internally_paired_quads", "bow_ties", "internal_bow_ties",
-                          "gap_faces", "folded_vertices", "closed_corners", "restarts", "seed", "seconds"})
+                          "gap_faces", "folded_vertices", "closed_corners", "restarts", "seed", "starts", "seconds"})
     EXPECT_TRUE(json.contains(key)) << key;
   EXPECT_EQ(json["quads"], 896);
   EXPECT_EQ(json["paired_quads"], 896);
@@ -62,6 +62,30 @@ TEST(CliExtract, start_and_pair_face_choose_the_first_bow_tie) {
   // Internal bow ties sit on the interior vertices between stripes: (H/2 - 1) x (W - 1) = 5,
   // each counted for two quads.
   EXPECT_EQ(json["internally_paired_quads"], 10);
+}
+
+// --starts: the global pairing's strict search also from up to N - 1 other restarts that
+// internally pair more (4 by default), the best annealed too if it beats the kept restart's. On the hand the greedy
+// restarts differ by a factor of 2 in lost quads, and 4 starts meet issue 11's target there (at most 331 lost; 362 with
+// one start).
+TEST(CliExtract, more_starts_lose_fewer_quads_on_the_hand) {
+  AUXMESH_SHARED_FILE_OR_SKIP(hand, "hand_lowres_quadriflow.obj");
+  ScratchFolder folder;
+  const auto out = folder.file("hand.ply");
+  const auto report = [&](const std::string& flags) {
+    const auto json = folder.file("hand" + std::to_string(flags.size()) + ".json");
+    const auto result = run_auxmesh(extract_arguments(hand, out, flags + " --report " + shell_quoted(json)));
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return nlohmann::json::parse(file_bytes(json));
+  };
+  const nlohmann::json one = report(" --starts 1"), four = report("");
+  EXPECT_EQ(one["starts"], 1);
+  EXPECT_EQ(four["starts"], 4);
+  // Internally paired first: never fewer than one start's; paired quads never fewer than greedy's
+  // (the other start may pair a few fewer than the kept one: 2356 against 2358 here).
+  EXPECT_GT(four["internally_paired_quads"], one["internally_paired_quads"]);
+  EXPECT_GE(four["paired_quads"], four["greedy_paired_quads"]);
+  EXPECT_LE(four["quads"].get<int>() - four["internally_paired_quads"].get<int>(), 331);
 }
 
 TEST(CliExtract, refusals_name_the_problem_and_write_nothing) {

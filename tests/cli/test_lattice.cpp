@@ -59,6 +59,7 @@ void expect_report_agrees(const nlohmann::json& report, const SolidCheck& check)
                           "gap_faces",
                           "restarts",
                           "seed",
+                          "starts",
                           "seconds",
                           "closed",
                           "manifold",

@@ -23,10 +23,9 @@ struct GlobalPairingOptions {
   std::size_t annealing_moves_per_quad = 20;  // 0: strict local search alone
   std::size_t annealing_max_moves = 200'000;  // cap for large meshes (about 2–4 s of moves)
   // Strict searches: from `up`, and from up to starts − 1 proposals that internally pair more
-  // quads than `up` (1: from `up` alone). More starts lose fewer quads on hand and koala, but the
-  // corner adjustment does not yet clear every fold of those pairings (docs/performance.md), so
-  // no public option sets it yet.
-  std::size_t starts = 1;
+  // quads than `up` (1: from `up` alone). More starts lose fewer quads (hand 362 -> 272, koala
+  // 444 -> 368 with 4; docs/performance.md). PairingOptions::starts sets it.
+  std::size_t starts = 4;
 };
 
 // Improves `up`, a pairing of `mesh`, in place. A move replaces the pairing on a region: by that

@@ -188,7 +188,7 @@ TEST(GlobalPairingAnnealing, never_below_the_strict_search_and_deterministic) {
   }
 }
 
-// More starts (GlobalPairingOptions::starts, 1 by default): the strict search also from the
+// More starts (GlobalPairingOptions::starts, 4 by default): the strict search also from the
 // proposals that internally pair more quads than the start, the best of them annealed too. Never
 // below the start alone (which anneals exactly as with one start), never below the start's
 // counts, deterministic. On hand_lowres_quadriflow the greedy search's single restarts differ by
@@ -241,15 +241,17 @@ TEST(GlobalPairingStarts, never_below_one_start_and_deterministic) {
 
 // The improvement measured on the manifest's quad meshes (docs/performance.md, default seed):
 // quads not internally paired, at most this many with the global pairing (measured, plus a
-// margin), against greedy's. Skull is the one where the lost quads are halved.
+// margin), against greedy's. Skull is the one where the lost quads are halved; hand and koala
+// meet issue 11's own targets (331 and 371) since starts = 4 is the default (362 and 444 with one
+// start), so their bounds are those targets.
 TEST(GlobalPairingAnnealing, lost_quads_on_real_meshes) {
   struct Row {
     const char* file;
-    std::size_t greedy_lost, global_lost_at_most;  // measured global: 428, 325, 362, 490, 327, 444
+    std::size_t greedy_lost, global_lost_at_most;  // measured global: 428, 325, 272, 490, 327, 368
   };
   for (const Row& row : {Row{"skull_low_resolution_quadriflow.obj", 952, 476}, Row{"blub_quadrangulated.obj", 564, 360},
-                         Row{"hand_lowres_quadriflow.obj", 663, 400}, Row{"horse_quad.obj", 752, 520},
-                         Row{"bunny_quadriflow.obj", 471, 350}, Row{"koala_low_resolution_quadriflow.obj", 743, 480}}) {
+                         Row{"hand_lowres_quadriflow.obj", 663, 331}, Row{"horse_quad.obj", 752, 520},
+                         Row{"bunny_quadriflow.obj", 471, 350}, Row{"koala_low_resolution_quadriflow.obj", 743, 371}}) {
     SCOPED_TRACE(row.file);
     AUXMESH_SHARED_FILE_OR_SKIP(file, row.file);
     const Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string());
