@@ -17,6 +17,8 @@ SurfaceProjection::SurfaceProjection(const Mesh& triangles) : triangles_(triangl
   tree_->tree.insert(faces(triangles_).first, faces(triangles_).second, triangles_);
   tree_->tree.build();
   tree_->tree.accelerate_distance_queries();
+  normal_.resize(triangles_.num_faces());
+  for (Face f : faces(triangles_)) normal_[f.idx()] = CGAL::Polygon_mesh_processing::compute_face_normal(f, triangles_);
 }
 
 SurfaceProjection::~SurfaceProjection() = default;
@@ -38,11 +40,6 @@ SurfaceProjection::Nearest SurfaceProjection::nearest(const Point& p, Face near)
 
 SurfaceProjection::Hit SurfaceProjection::closest(const Point& p) const {
   const auto [point, face] = nearest(p);
-  if (normal_.empty()) normal_.resize(triangles_.num_faces()), has_normal_.resize(triangles_.num_faces());
-  if (!has_normal_[face.idx()]) {
-    normal_[face.idx()] = CGAL::Polygon_mesh_processing::compute_face_normal(face, triangles_);
-    has_normal_[face.idx()] = true;
-  }
   return {point, normal_[face.idx()]};
 }
 

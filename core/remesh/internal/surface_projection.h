@@ -31,6 +31,7 @@ class SurfaceProjection {
     Point point;
     Vector normal;  // unit normal of the face hit (outward when the surface is)
   };
+  /// Safe to call from several threads at once: nothing is cached by a query.
   Hit closest(const Point& p) const;
   double squared_distance(const Point& p) const;
 
@@ -38,10 +39,10 @@ class SurfaceProjection {
   struct Tree;
   const Mesh& triangles_;
   std::unique_ptr<Tree> tree_;
-  // Unit normals of the faces hit so far, by face index (computed once each: the relaxation asks
-  // for the same faces' normals sweep after sweep).
-  mutable std::vector<Vector> normal_;
-  mutable std::vector<bool> has_normal_;
+  // Unit normals of all faces, by face index, computed at construction (O(F), a small part of
+  // building the tree): the relaxation asks for the same faces' normals sweep after sweep, and a
+  // cache filled by queries would make the const queries unsafe to run in parallel.
+  std::vector<Vector> normal_;
 };
 
 }  // namespace auxmesh::internal
