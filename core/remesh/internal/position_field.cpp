@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <numeric>
 #include <random>
+#include <span>
 #include <tuple>
 
 namespace auxmesh::internal {
@@ -103,16 +105,17 @@ struct Compatible {
 // hold the middle point.
 Compatible compatible_points(const LatticeFrame& fi, const LatticeFrame& fj, const Point& middle, double spacing) {
   const std::array<int, 2> ci = cell_of(fi, middle, spacing), cj = cell_of(fj, middle, spacing);
+  std::array<std::array<int, 2>, 4> kj;
+  std::array<Point, 4> pj;  // each of j's corners once, not once per corner of i's
+  for (int b = 0; b < 4; ++b) kj[b] = {cj[0] + (b & 1), cj[1] + (b >> 1)}, pj[b] = at(fj, kj[b], spacing);
   Compatible best{};
   double best_distance = INFINITY;
   for (int a = 0; a < 4; ++a) {
     const std::array<int, 2> ki = {ci[0] + (a & 1), ci[1] + (a >> 1)};
     const Point pi = at(fi, ki, spacing);
     for (int b = 0; b < 4; ++b) {
-      const std::array<int, 2> kj = {cj[0] + (b & 1), cj[1] + (b >> 1)};
-      const Point pj = at(fj, kj, spacing);
-      const double d = CGAL::squared_distance(pi, pj);
-      if (d < best_distance) best_distance = d, best = {pi, pj, ki, kj};
+      const double d = CGAL::squared_distance(pi, pj[b]);
+      if (d < best_distance) best_distance = d, best = {pi, pj[b], ki, kj[b]};
     }
   }
   return best;
@@ -136,13 +139,27 @@ Point nearest_lattice_point(const LatticeFrame& frame, const Point& p, double sp
          spacing * (std::round(d * frame.q / spacing) * frame.q + std::round(d * frame.t / spacing) * frame.t);
 }
 
+// Neighbour lists in one flat array (compressed rows, 32-bit indices): the sweeps read them in
+// random vertex order many times, and a vector per vertex costs a pointer chase and a cache line
+// of its own each time.
+struct Neighbours {
+  std::vector<std::uint32_t> start{0};  // vertex i's neighbours are index[start[i]] to index[start[i + 1]]
+  std::vector<std::uint32_t> index;
+
+  std::size_t size() const { return start.size() - 1; }
+  std::span<const std::uint32_t> of(std::size_t i) const {
+    return {index.data() + start[i], index.data() + start[i + 1]};
+  }
+  void end_row() { start.push_back(std::uint32_t(index.size())); }
+};
+
 // One level of the multi-resolution hierarchy: the finest is the mesh's vertices, each coarser
 // one merges pairs of neighbours with the most similar normals (Jakob et al.'s coarsening).
 struct Level {
   std::vector<Point> point;
   std::vector<Vector> normal, direction;
   std::vector<double> area;
-  std::vector<std::vector<std::size_t>> neighbours;
+  Neighbours neighbours;
   std::vector<Point> lattice_point;
   std::vector<std::size_t> parent;  // per vertex: its vertex in the next coarser level
   std::vector<bool> fixed;          // direction fixed by a feature
@@ -154,11 +171,13 @@ Level finest_level(const Mesh& m, const CrossField& field) {
   const std::size_t n = m.number_of_vertices();
   level.point.resize(n);
   level.area.assign(n, 0.0);
-  level.neighbours.resize(n);
+  level.neighbours.start.reserve(n + 1);
+  level.neighbours.index.reserve(m.number_of_halfedges());
   level.fixed.assign(n, false);
-  for (Vertex v : m.vertices()) {
+  for (Vertex v : m.vertices()) {  // in index order: the mesh has no removed elements
     level.point[v.idx()] = m.point(v);
-    for (Vertex w : CGAL::vertices_around_target(m.halfedge(v), m)) level.neighbours[v.idx()].push_back(w.idx());
+    for (Vertex w : CGAL::vertices_around_target(m.halfedge(v), m)) level.neighbours.index.push_back(w.idx());
+    level.neighbours.end_row();
   }
   for (Face f : m.faces()) {
     const Halfedge h = m.halfedge(f);
@@ -177,7 +196,7 @@ Level coarser_level(Level& fine) {
   };
   std::vector<Candidate> candidates;
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j : fine.neighbours[i])
+    for (std::size_t j : fine.neighbours.of(i))
       if (i < j) candidates.push_back({fine.normal[i] * fine.normal[j], i, j});
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     return a.score != b.score ? a.score > b.score : std::tie(a.i, a.j) < std::tie(b.i, b.j);
@@ -199,7 +218,6 @@ Level coarser_level(Level& fine) {
   coarse.normal.resize(next);
   coarse.direction.resize(next);
   coarse.area.resize(next);
-  coarse.neighbours.resize(next);
   coarse.fixed.resize(next);
   for (std::size_t k = 0; k < next; ++k) {
     const auto [i, j] = children[k];
@@ -218,12 +236,22 @@ Level coarser_level(Level& fine) {
       coarse.direction[k] = unit(tangent(fine.direction[f], coarse.normal[k]));
     }
   }
+  // Each coarse vertex's neighbours, sorted and without repeats: the pairs of parents across the
+  // fine edges, sorted as (vertex, neighbour) keys.
+  std::vector<std::uint64_t> links;
+  links.reserve(fine.neighbours.index.size());
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j : fine.neighbours[i])
-      if (fine.parent[i] != fine.parent[j]) coarse.neighbours[fine.parent[i]].push_back(fine.parent[j]);
-  for (auto& list : coarse.neighbours) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+    for (std::size_t j : fine.neighbours.of(i))
+      if (fine.parent[i] != fine.parent[j]) links.push_back(std::uint64_t(fine.parent[i]) << 32 | fine.parent[j]);
+  std::sort(links.begin(), links.end());
+  links.erase(std::unique(links.begin(), links.end()), links.end());
+  coarse.neighbours.start.reserve(next + 1);
+  coarse.neighbours.index.reserve(links.size());
+  std::size_t link = 0;
+  for (std::size_t k = 0; k < next; ++k) {
+    for (; link < links.size() && (links[link] >> 32) == k; ++link)
+      coarse.neighbours.index.push_back(std::uint32_t(links[link]));
+    coarse.neighbours.end_row();
   }
   return coarse;
 }
@@ -238,7 +266,7 @@ void smooth_directions(Level& level, int sweeps, std::mt19937_64& random) {
     for (std::size_t i : order) {
       if (level.fixed[i]) continue;
       Vector sum = level.direction[i] * level.area[i];
-      for (std::size_t j : level.neighbours[i])
+      for (std::size_t j : level.neighbours.of(i))
         sum = sum + closest_turn(level.direction[j], level.normal[j], sum) * level.area[j];
       const Vector d = unit(tangent(sum, level.normal[i]));
       if (d.squared_length() > 0) level.direction[i] = d;
@@ -246,27 +274,53 @@ void smooth_directions(Level& level, int sweeps, std::mt19937_64& random) {
   }
 }
 
+// What a lattice sweep compares across one neighbour link (i, j), fixed while the directions are:
+// j's weight, the middle point of the two tangent planes and j's cross turned to match i's.
+struct Link {
+  Point middle;
+  Vector q, t;
+  double weight;
+};
+
+// Per neighbour entry of `level`, in the same order.
+std::vector<Link> links_of(const Level& level) {
+  std::vector<Link> links;
+  links.reserve(level.neighbours.index.size());
+  for (std::size_t i = 0; i < level.neighbours.size(); ++i)
+    for (std::size_t j : level.neighbours.of(i)) {
+      const Vector q = matched_direction(level, i, j);
+      links.push_back({middle_point(level.point[i], level.normal[i], level.point[j], level.normal[j]), q,
+                       CGAL::cross_product(level.normal[j], q), level.area[j]});
+    }
+  return links;
+}
+
 // Gauss-Seidel sweeps in random order: each vertex's lattice averaged with its neighbours'
 // (compared where their tangent planes meet), then snapped to the lattice point nearest it.
 void smooth_lattice(Level& level, double spacing, int sweeps, std::mt19937_64& random) {
   std::vector<std::size_t> order(level.point.size());
   std::iota(order.begin(), order.end(), 0);
+  const std::vector<Link> links = links_of(level);
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     std::shuffle(order.begin(), order.end(), random);
     for (std::size_t i : order) {
       const Point& pi = level.point[i];
       const Vector& ni = level.normal[i];
+      const Vector& qi = level.direction[i];
+      const Vector ti = CGAL::cross_product(ni, qi);
       Point sum = level.lattice_point[i];
       double weight = 0;
-      for (std::size_t j : level.neighbours[i]) {
-        const double w = level.area[j];
-        const Compatible c = compatible_points(frame_of(level, i, sum), matched_frame_of(level, i, j),
-                                               middle_point(pi, ni, level.point[j], level.normal[j]), spacing);
+      const std::uint32_t first = level.neighbours.start[i], last = level.neighbours.start[i + 1];
+      for (std::uint32_t e = first; e < last; ++e) {
+        const Link& link = links[e];
+        const double w = link.weight;
+        const Compatible c = compatible_points(
+            {sum, qi, ti}, {level.lattice_point[level.neighbours.index[e]], link.q, link.t}, link.middle, spacing);
         sum = CGAL::ORIGIN + ((c.i - CGAL::ORIGIN) * weight + (c.j - CGAL::ORIGIN) * w) / (weight + w);
         weight += w;
         sum = sum - ((sum - pi) * ni) * ni;
       }
-      level.lattice_point[i] = nearest_lattice_point(frame_of(level, i, sum), pi, spacing);
+      level.lattice_point[i] = nearest_lattice_point({sum, qi, ti}, pi, spacing);
     }
   }
 }
