@@ -25,7 +25,8 @@ Mesh triangulated(const Mesh& m) {
 // Grid sampling: deterministic, and spread evenly over each face.
 // The samples come face by face, so each search starts from the previous sample's closest face
 // (the tree's own start, a nearest stored point, costs a k-d tree search and a loose first
-// bound), unless the sample is far from the previous one (a jump to another face's samples).
+// bound), unless the sample is far from the previous one (a jump to another face's samples);
+// most searches are settled by a walk over the faces around that face, without the tree.
 std::pair<double, double> one_sided(const Mesh& from, const internal::SurfaceProjection& to, double spacing) {
   std::vector<Point> samples;
   PMP::sample_triangle_mesh(from, std::back_inserter(samples),
@@ -38,9 +39,10 @@ std::pair<double, double> one_sided(const Mesh& from, const internal::SurfacePro
   const double near2 = 4 * spacing * spacing;
   Point previous = CGAL::ORIGIN;
   Face previous_face;
+  internal::SurfaceProjection::WalkMemory memory;
   for (const Point& p : samples) {
-    const internal::SurfaceProjection::Nearest closest =
-        to.nearest(p, CGAL::squared_distance(p, previous) <= near2 ? previous_face : Face());
+    const Face near = CGAL::squared_distance(p, previous) <= near2 ? previous_face : Face();
+    const internal::SurfaceProjection::Nearest closest = to.nearest_by_walk(p, near, near, memory);
     const double d = std::sqrt(CGAL::squared_distance(p, closest.point));
     worst = std::max(worst, d), sum += d;
     previous = p, previous_face = closest.face;

@@ -67,8 +67,22 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
                  int sweeps) {
   // Each face's reference is the input surface's normal where the face lies, so that a face the
   // earlier steps turned over can be turned back and no other is turned over.
+  // Each search starts with a walk from the face of the last one nearby (the same answers as
+  // searching the tree, see SurfaceProjection::nearest_by_walk): for a vertex, the face its last
+  // search found.
+  SurfaceProjection::WalkMemory memory;
+  std::vector<Face> last_face(m.number_of_vertices());
+  const auto closest_to_vertex = [&](Vertex v, const Point& p) {
+    const SurfaceProjection::Hit hit = surface.closest_by_walk(p, last_face[v.idx()], memory);
+    last_face[v.idx()] = hit.face;
+    return hit;
+  };
   std::vector<Vector> reference(m.number_of_faces());
-  for (Face f : m.faces()) reference[f.idx()] = surface.closest(mean_point(corners_of(m, f))).normal;
+  Face previous;
+  for (Face f : m.faces()) {
+    const SurfaceProjection::Hit hit = surface.closest_by_walk(mean_point(corners_of(m, f)), previous, memory);
+    reference[f.idx()] = hit.normal, previous = hit.face;
+  }
   const double max_gap2 = 0.25 * edge_length * edge_length;
   // Moving v to `target` keeps every face around it convex, not turned (further) against the
   // surface, and no sharper than it was or than 30 degrees.
@@ -105,7 +119,7 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
       const Vector step = (CGAL::ORIGIN + centre_sum / n) - p;
       // Onto the surface, or not at all: a tangential step alone leaves it, and steps add up.
       const Point tangent_target = p + (step - (step * normal) * normal);
-      const SurfaceProjection::Hit hit = surface.closest(tangent_target);
+      const SurfaceProjection::Hit hit = closest_to_vertex(v, tangent_target);
       if (CGAL::squared_distance(hit.point, tangent_target) > max_gap2 || hit.normal * normal <= 0) continue;
       if (keeps_faces(v, hit.point)) m.point(v) = hit.point;
     }
@@ -117,7 +131,7 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
     for (Vertex v : m.vertices()) {
       if (!movable(v)) continue;
       const Point p = m.point(v);
-      const SurfaceProjection::Hit hit = surface.closest(p);
+      const SurfaceProjection::Hit hit = closest_to_vertex(v, p);
       const double gap2 = CGAL::squared_distance(hit.point, p);
       if (gap2 <= 1e-12 * max_gap2 || gap2 > 16 * max_gap2 || hit.normal * mean_reference_normal(v) <= 0) continue;
       // A long move can take a face to where the surface faces another way (a small part):
@@ -125,7 +139,8 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
       const auto faces_the_surface = [&](const Point& target) {
         for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
           corners_of(m, f, v, target, corners);
-          if (shape_of_polygon(corners).normal * surface.closest(mean_point(corners)).normal <= 0) return false;
+          const Vector normal = surface.closest_by_walk(mean_point(corners), hit.face, memory).normal;
+          if (shape_of_polygon(corners).normal * normal <= 0) return false;
         }
         return true;
       };

@@ -17,10 +17,15 @@ SplitQuads split_to_quads(const std::vector<Point>& points, const std::vector<st
   // surface there faces the same way as the face: on thin parts the closest point may be on the
   // other side.
   const double max_move2 = 0.25 * edge_length * edge_length;
+  // Each search walks from the face of the last one (the same answers as searching the tree, see
+  // SurfaceProjection::nearest_by_walk): the new points come face by face.
+  SurfaceProjection::WalkMemory memory;
+  Face previous;
   auto add_point = [&](const Point& p, const Vector& face_normal, bool feature) {
     Point placed = p;
     if (!feature) {
-      const SurfaceProjection::Hit hit = surface.closest(p);
+      const SurfaceProjection::Hit hit = surface.closest_by_walk(p, previous, memory);
+      previous = hit.face;
       if (CGAL::squared_distance(hit.point, p) <= max_move2 && hit.normal * face_normal > 0) placed = hit.point;
     }
     out.push_back(placed);
