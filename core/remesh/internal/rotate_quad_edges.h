@@ -9,6 +9,7 @@
 #pragma once
 
 #include "core/mesh/mesh_types.h"
+#include "core/remesh/internal/surface_projection.h"
 
 #include <cstddef>
 #include <functional>
@@ -17,7 +18,9 @@
 namespace auxmesh::internal {
 
 /// \pre `mesh` is a valid polygon mesh; `is_feature(a, b)` tells whether the edge between vertex
-///      indices a and b must stay. \returns the number of rotations made.
-std::size_t rotate_quad_edges(Mesh& mesh, const std::function<bool(std::size_t, std::size_t)>& is_feature);
+///      indices a and b must stay; `surface` is the surface the mesh approximates (the new faces
+///      must lie on it). \returns the number of rotations made.
+std::size_t rotate_quad_edges(Mesh& mesh, const std::function<bool(std::size_t, std::size_t)>& is_feature,
+                              const SurfaceProjection& surface);
 
 }  // namespace auxmesh::internal
