@@ -50,12 +50,12 @@ struct ValenceChanges {
 /// more than once (its changes add up).
 inline ValenceChanges valence_changes(const Mesh& m, std::initializer_list<std::pair<Vertex, int>> edge_ends) {
   std::vector<std::pair<Vertex, int>> changes;
-  for (auto [v, change] : edge_ends) {
-    auto it = std::find_if(changes.begin(), changes.end(), [&](const auto& c) { return c.first == v; });
+  for (const std::pair<Vertex, int>& end : edge_ends) {  // not a structured binding: clang 14 cannot capture one
+    auto it = std::find_if(changes.begin(), changes.end(), [&](const auto& c) { return c.first == end.first; });
     if (it == changes.end())
-      changes.push_back({v, change});
+      changes.push_back(end);
     else
-      it->second += change;
+      it->second += end.second;
   }
   ValenceChanges result;
   for (auto [v, change] : changes) {
