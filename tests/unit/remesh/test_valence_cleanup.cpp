@@ -101,11 +101,17 @@ TEST(ValenceCleanup, two_triangles_of_a_square_become_the_square_again) {
 }
 
 // A hexagon (a flat 2 x 1 rectangle with its long sides' midpoints pushed out) cut into a
-// triangle, a quad and a triangle: merged into two quads.
-TEST(ValenceCleanup, triangles_on_two_sides_of_a_quad_become_two_quads) {
+// triangle, a quad and a triangle.
+PolygonSoup triangle_quad_triangle() {
   PolygonSoup hexagon;
   hexagon.points = {{0, 0, 0}, {1, -0.2, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1.2, 0}, {0, 1, 0}};
   hexagon.faces = {{0, 1, 5}, {1, 3, 4, 5}, {1, 2, 3}};
+  return hexagon;
+}
+
+// Merged into two quads.
+TEST(ValenceCleanup, triangles_on_two_sides_of_a_quad_become_two_quads) {
+  const PolygonSoup hexagon = triangle_quad_triangle();
   Mesh m = polygons(hexagon);
   const Mesh reference = triangulated(m);
   const internal::SurfaceProjection surface(reference);
@@ -123,10 +129,7 @@ TEST(ValenceCleanup, triangles_on_two_sides_of_a_quad_become_two_quads) {
 
 // The same, with the quad's edge to one triangle a feature: no merge, and the edge stays.
 TEST(ValenceCleanup, feature_edges_are_never_removed) {
-  PolygonSoup hexagon;
-  hexagon.points = {{0, 0, 0}, {1, -0.2, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1.2, 0}, {0, 1, 0}};
-  hexagon.faces = {{0, 1, 5}, {1, 3, 4, 5}, {1, 2, 3}};
-  Mesh m = polygons(hexagon);
+  Mesh m = polygons(triangle_quad_triangle());
   const Mesh reference = triangulated(m);
   const internal::SurfaceProjection surface(reference);
   const auto feature = [](std::size_t a, std::size_t b) { return std::min(a, b) == 1 && std::max(a, b) == 5; };
