@@ -6,7 +6,6 @@
 #include "core/remesh/internal/collapse_to_lattice.h"
 #include "core/remesh/internal/consistent_lattice_steps.h"
 #include "core/remesh/internal/cross_field.h"
-#include "core/remesh/internal/feature_corners.h"
 #include "core/remesh/internal/pair_triangles.h"
 #include "core/remesh/internal/position_field.h"
 #include "core/remesh/internal/relax_quads.h"
@@ -24,6 +23,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
+#include <utility>
+#include <vector>
 
 namespace auxmesh {
 namespace {
@@ -55,6 +57,69 @@ std::size_t count_small_components(Mesh& triangles, double cell) {
   return std::count_if(area.begin(), area.end(), [&](double a) { return a < cell * cell; });
 }
 
+// The vertices a feature polyline leaving source(h) along h passes until it has run `window` or
+// stops (at an end, a meeting, or back where it started), and whether it ran `window`.
+template <class ConstrainedMap>
+std::pair<std::vector<Vertex>, bool> run_along_feature(const Mesh& m, const ConstrainedMap& constrained, Halfedge h,
+                                                       double window) {
+  const Vertex start = m.source(h);
+  std::vector<Vertex> passed;
+  double run = 0;
+  for (;;) {
+    run += std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
+    const Vertex w = m.target(h);
+    passed.push_back(w);
+    if (run >= window) return {passed, true};
+    if (w == start) return {passed, false};
+    Halfedge next;
+    int onward = 0;
+    for (Halfedge out : CGAL::halfedges_around_source(w, m))
+      if (constrained[m.edge(out)]) {
+        ++onward;
+        if (m.target(out) != m.source(h)) next = out;
+      }
+    if (onward != 2 || next == Halfedge()) return {passed, false};
+    h = next;
+  }
+}
+
+// Marks the corners of the feature polylines (boundary and sharp edges) that the remeshing must
+// keep, judged at the scale of the new edges (`window`): where a polyline run at least a window
+// long each way turns by more than 45 degrees between the points a window away (a square's
+// corner or sharper) and turns most among its vertices within a window, and where three such
+// runs meet. Judged edge by edge, a scan's jagged border and short creases pinned vertices an
+// input edge apart, which left quads far smaller than the cell around them (docs/remesh.md).
+template <class ConstrainedMap, class CornerMap>
+void mark_feature_corners(const Mesh& m, const ConstrainedMap& constrained, double window, CornerMap& corner) {
+  // Cosine of the turn at each vertex through which the polyline runs a window each way.
+  std::vector<double> turn_cosine(m.number_of_vertices(), 1.0);
+  std::vector<std::vector<Vertex>> nearby(m.number_of_vertices());
+  for (Vertex v : m.vertices()) {
+    std::vector<Halfedge> out;
+    for (Halfedge h : CGAL::halfedges_around_source(v, m))
+      if (constrained[m.edge(h)]) out.push_back(h);
+    if (out.size() == 2) {
+      auto [before, reached_before] = run_along_feature(m, constrained, out[0], window);
+      auto [after, reached_after] = run_along_feature(m, constrained, out[1], window);
+      if (!reached_before || !reached_after) continue;
+      const Vector in = m.point(v) - m.point(before.back()), onward = m.point(after.back()) - m.point(v);
+      turn_cosine[v.idx()] = in * onward / std::sqrt(in.squared_length() * onward.squared_length());
+      nearby[v.idx()] = std::move(before);
+      nearby[v.idx()].insert(nearby[v.idx()].end(), after.begin(), after.end());
+    } else if (out.size() >= 3) {
+      std::size_t long_runs = 0;
+      for (Halfedge h : out) long_runs += run_along_feature(m, constrained, h, window).second;
+      corner[v] = long_runs >= 3;
+    }
+  }
+  const double sharp = std::cos(45 * std::numbers::pi / 180);
+  for (Vertex v : m.vertices()) {
+    if (!(turn_cosine[v.idx()] < sharp)) continue;
+    corner[v] = std::none_of(nearby[v.idx()].begin(), nearby[v.idx()].end(),
+                             [&](Vertex w) { return turn_cosine[w.idx()] < turn_cosine[v.idx()]; });
+  }
+}
+
 struct FeatureTriangles {
   Mesh mesh;
   std::vector<bool> feature_edge;   // per edge index: boundary or sharp
@@ -79,17 +144,8 @@ FeatureTriangles isotropic_triangles(const Mesh& reference, double& length, doub
     if (triangles.is_border(e)) constrained[e] = true;
   }
   // The polylines' corners stay: CGAL collapses constrained edges, and so cut acute corners off.
-  // A turn over 45 degrees (a square's corner or sharper) is one; smaller turns, as along a
-  // scanned hole's jagged border, are the remesher's to smooth.
   auto corner = triangles.add_property_map<Vertex, bool>("v:remesh_corner", false).first;
-  for (Vertex v : triangles.vertices()) {
-    std::vector<Vertex> along;
-    for (Halfedge h : CGAL::halfedges_around_target(v, triangles))
-      if (constrained[triangles.edge(h)]) along.push_back(triangles.source(h));
-    if (along.empty()) continue;
-    corner[v] = along.size() != 2 || internal::feature_turns_sharply(triangles.point(along[0]), triangles.point(v),
-                                                                     triangles.point(along[1]), 45);
-  }
+  mark_feature_corners(triangles, constrained, length, corner);
   const auto remesh = [&] {
     PMP::isotropic_remeshing(faces(triangles), length, triangles,
                              CGAL::parameters::number_of_iterations(4)
