@@ -6,6 +6,7 @@
 #include "core/remesh/internal/collapse_to_lattice.h"
 #include "core/remesh/internal/consistent_lattice_steps.h"
 #include "core/remesh/internal/cross_field.h"
+#include "core/remesh/internal/feature_corners.h"
 #include "core/remesh/internal/pair_triangles.h"
 #include "core/remesh/internal/position_field.h"
 #include "core/remesh/internal/relax_quads.h"
@@ -89,8 +90,29 @@ std::pair<std::vector<Vertex>, bool> run_along_feature(const Mesh& m, const Cons
 // corner or sharper) and turns most among its vertices within a window, and where three such
 // runs meet. Judged edge by edge, a scan's jagged border and short creases pinned vertices an
 // input edge apart, which left quads far smaller than the cell around them (docs/remesh.md).
+// With no window, edge by edge as before (a feature's ends and meetings, turns over 45 degrees
+// between a vertex's two feature edges): the field route keeps that, its fine triangles are
+// collapsed onto the lattice later, and judged a cell away the skull's Hausdorff distance at
+// 3,000 quads went from 0.378 to 0.876.
 template <class ConstrainedMap, class CornerMap>
-void mark_feature_corners(const Mesh& m, const ConstrainedMap& constrained, double window, CornerMap& corner) {
+void mark_feature_corners(const Mesh& m, const ConstrainedMap& constrained, std::optional<double> window,
+                          CornerMap& corner) {
+  const double sharp = std::cos(45 * std::numbers::pi / 180);
+  const auto turn_cosine_between = [](const Point& before, const Point& p, const Point& after) {
+    const Vector in = p - before, onward = after - p;
+    return in * onward / std::sqrt(in.squared_length() * onward.squared_length());
+  };
+  if (!window) {
+    for (Vertex v : m.vertices()) {
+      std::vector<Vertex> along;
+      for (Halfedge h : CGAL::halfedges_around_source(v, m))
+        if (constrained[m.edge(h)]) along.push_back(m.target(h));
+      if (!along.empty())
+        corner[v] =
+            along.size() != 2 || internal::feature_turns_sharply(m.point(along[0]), m.point(v), m.point(along[1]), 45);
+    }
+    return;
+  }
   // Cosine of the turn at each vertex through which the polyline runs a window each way.
   std::vector<double> turn_cosine(m.number_of_vertices(), 1.0);
   std::vector<std::vector<Vertex>> nearby(m.number_of_vertices());
@@ -99,20 +121,18 @@ void mark_feature_corners(const Mesh& m, const ConstrainedMap& constrained, doub
     for (Halfedge h : CGAL::halfedges_around_source(v, m))
       if (constrained[m.edge(h)]) out.push_back(h);
     if (out.size() == 2) {
-      auto [before, reached_before] = run_along_feature(m, constrained, out[0], window);
-      auto [after, reached_after] = run_along_feature(m, constrained, out[1], window);
+      auto [before, reached_before] = run_along_feature(m, constrained, out[0], *window);
+      auto [after, reached_after] = run_along_feature(m, constrained, out[1], *window);
       if (!reached_before || !reached_after) continue;
-      const Vector in = m.point(v) - m.point(before.back()), onward = m.point(after.back()) - m.point(v);
-      turn_cosine[v.idx()] = in * onward / std::sqrt(in.squared_length() * onward.squared_length());
+      turn_cosine[v.idx()] = turn_cosine_between(m.point(before.back()), m.point(v), m.point(after.back()));
       nearby[v.idx()] = std::move(before);
       nearby[v.idx()].insert(nearby[v.idx()].end(), after.begin(), after.end());
     } else if (out.size() >= 3) {
       std::size_t long_runs = 0;
-      for (Halfedge h : out) long_runs += run_along_feature(m, constrained, h, window).second;
+      for (Halfedge h : out) long_runs += run_along_feature(m, constrained, h, *window).second;
       corner[v] = long_runs >= 3;
     }
   }
-  const double sharp = std::cos(45 * std::numbers::pi / 180);
   for (Vertex v : m.vertices()) {
     if (!(turn_cosine[v.idx()] < sharp)) continue;
     corner[v] = std::none_of(nearby[v.idx()].begin(), nearby[v.idx()].end(),
@@ -133,7 +153,7 @@ struct FeatureTriangles {
 // target on average, so one more pass at the corrected length (from the first pass's triangles,
 // whose constrained edges stay marked) lands within ~10%; `length` is then the corrected one.
 FeatureTriangles isotropic_triangles(const Mesh& reference, double& length, double sharp_angle_deg,
-                                     std::optional<std::size_t> quads_wanted = {}) {
+                                     bool corners_at_cell_scale, std::optional<std::size_t> quads_wanted = {}) {
   FeatureTriangles out;
   Mesh& triangles = out.mesh;
   triangles = reference;
@@ -145,7 +165,8 @@ FeatureTriangles isotropic_triangles(const Mesh& reference, double& length, doub
   }
   // The polylines' corners stay: CGAL collapses constrained edges, and so cut acute corners off.
   auto corner = triangles.add_property_map<Vertex, bool>("v:remesh_corner", false).first;
-  mark_feature_corners(triangles, constrained, length, corner);
+  mark_feature_corners(triangles, constrained, corners_at_cell_scale ? std::optional<double>(length) : std::nullopt,
+                       corner);
   const auto remesh = [&] {
     PMP::isotropic_remeshing(faces(triangles), length, triangles,
                              CGAL::parameters::number_of_iterations(4)
@@ -209,7 +230,7 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
     // Quads of the lattice are split in four: its spacing is the cell, 2 quad edges.
     const double spacing = options.cell ? *options.cell : std::sqrt(4 * area / double(*options.quads));
     double fine_edge = spacing / 2;
-    FeatureTriangles fine = isotropic_triangles(reference, fine_edge, options.sharp_angle_deg);
+    FeatureTriangles fine = isotropic_triangles(reference, fine_edge, options.sharp_angle_deg, false);
     const internal::CrossField fine_field = internal::smooth_cross_field(fine.mesh, fine.feature_edge);
     const internal::PositionField positions = internal::smooth_position_field(
         fine.mesh, fine_field, fine.feature_point,
@@ -241,7 +262,7 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
       on_lattice = true;
     }
   }
-  if (!on_lattice) triangles = isotropic_triangles(reference, edge, options.sharp_angle_deg, options.quads);
+  if (!on_lattice) triangles = isotropic_triangles(reference, edge, options.sharp_angle_deg, true, options.quads);
   result.field_aligned = on_lattice;
   result.sharp_edges = triangles.sharp_edges;
   result.cell = edge;
