@@ -86,9 +86,9 @@ std::pair<std::vector<Vertex>, bool> run_along_feature(const Mesh& m, const Cons
 
 // Marks the corners of the feature polylines (boundary and sharp edges) that the remeshing must
 // keep, judged at the scale of the new edges (`window`): where a polyline run at least a window
-// long each way turns by more than 45 degrees between the points a window away (a square's
-// corner or sharper) and turns most among its vertices within a window, and where three such
-// runs meet. Judged edge by edge, a scan's jagged border and short creases pinned vertices an
+// long each way turns by more than 45 degrees between its two edges and between the points a
+// window away (a square's corner or sharper), and turns most among its vertices within a window;
+// and where three such runs meet. Judged edge by edge, a scan's jagged border and short creases pinned vertices an
 // input edge apart, which left quads far smaller than the cell around them (docs/remesh.md).
 // With no window, edge by edge as before (a feature's ends and meetings, turns over 45 degrees
 // between a vertex's two feature edges): the field route keeps that, its fine triangles are
@@ -123,7 +123,11 @@ void mark_feature_corners(const Mesh& m, const ConstrainedMap& constrained, std:
     if (out.size() == 2) {
       auto [before, reached_before] = run_along_feature(m, constrained, out[0], *window);
       auto [after, reached_after] = run_along_feature(m, constrained, out[1], *window);
-      if (!reached_before || !reached_after) continue;
+      // A corner turns at the vertex itself too: a smooth curve (a vase's rim) turns by 45 degrees
+      // a cell away where its radius is under 1.3 cells, and the turn's maximum there is arbitrary.
+      const bool turns_here =
+          internal::feature_turns_sharply(m.point(m.target(out[0])), m.point(v), m.point(m.target(out[1])), 45);
+      if (!reached_before || !reached_after || !turns_here) continue;
       turn_cosine[v.idx()] = turn_cosine_between(m.point(before.back()), m.point(v), m.point(after.back()));
       nearby[v.idx()] = std::move(before);
       nearby[v.idx()].insert(nearby[v.idx()].end(), after.begin(), after.end());
