@@ -88,12 +88,12 @@ std::pair<std::vector<Vertex>, bool> run_along_feature(const Mesh& m, const Cons
 // keep, judged at the scale of the new edges (`window`): where a polyline run at least a window
 // long each way turns by more than 45 degrees between its two edges and between the points a
 // window away (a square's corner or sharper), and turns most among its vertices within a window;
-// and where three such runs meet. Judged edge by edge, a scan's jagged border and short creases pinned vertices an
-// input edge apart, which left quads far smaller than the cell around them (docs/remesh.md).
-// With no window, edge by edge as before (a feature's ends and meetings, turns over 45 degrees
-// between a vertex's two feature edges): the field route keeps that, its fine triangles are
-// collapsed onto the lattice later, and judged a cell away the skull's Hausdorff distance at
-// 3,000 quads went from 0.378 to 0.876.
+// and where three such runs meet. Judged edge by edge, a scan's jagged border and short creases
+// pinned vertices an input edge apart, which left quads far smaller than the cell around them
+// (docs/remesh.md). With no window, edge by edge as before (a feature's ends and meetings, turns
+// over 45 degrees between a vertex's two feature edges): the field route keeps that, its fine
+// triangles are collapsed onto the lattice later, and judged a cell away the skull's Hausdorff
+// distance at 3,000 quads went from 0.378 to 0.876.
 template <class ConstrainedMap, class CornerMap>
 void mark_feature_corners(const Mesh& m, const ConstrainedMap& constrained, std::optional<double> window,
                           CornerMap& corner) {
