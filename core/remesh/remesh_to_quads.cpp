@@ -25,6 +25,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
+#include <utility>
+#include <vector>
 
 namespace auxmesh {
 namespace {
@@ -56,6 +59,92 @@ std::size_t count_small_components(Mesh& triangles, double cell) {
   return std::count_if(area.begin(), area.end(), [&](double a) { return a < cell * cell; });
 }
 
+// The vertices a feature polyline leaving source(h) along h passes until it has run `window` or
+// stops (at an end, a meeting, or back where it started), and whether it ran `window`.
+template <class ConstrainedMap>
+std::pair<std::vector<Vertex>, bool> run_along_feature(const Mesh& m, const ConstrainedMap& constrained, Halfedge h,
+                                                       double window) {
+  const Vertex start = m.source(h);
+  std::vector<Vertex> passed;
+  double run = 0;
+  for (;;) {
+    run += std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
+    const Vertex w = m.target(h);
+    passed.push_back(w);
+    if (run >= window) return {passed, true};
+    if (w == start) return {passed, false};
+    Halfedge next;
+    int onward = 0;
+    for (Halfedge out : CGAL::halfedges_around_source(w, m))
+      if (constrained[m.edge(out)]) {
+        ++onward;
+        if (m.target(out) != m.source(h)) next = out;
+      }
+    if (onward != 2 || next == Halfedge()) return {passed, false};
+    h = next;
+  }
+}
+
+// Marks the corners of the feature polylines (boundary and sharp edges) that the remeshing must
+// keep, judged at the scale of the new edges (`window`): where a polyline run at least a window
+// long each way turns by more than 45 degrees between its two edges and between the points a
+// window away (a square's corner or sharper), and turns most among its vertices within a window;
+// and where three such runs meet. Judged edge by edge, a scan's jagged border and short creases
+// pinned vertices an input edge apart, which left quads far smaller than the cell around them
+// (docs/remesh.md). With no window, edge by edge as before (a feature's ends and meetings, turns
+// over 45 degrees between a vertex's two feature edges): the field route keeps that, its fine
+// triangles are collapsed onto the lattice later, and judged a cell away the skull's Hausdorff
+// distance at 3,000 quads went from 0.378 to 0.876.
+template <class ConstrainedMap, class CornerMap>
+void mark_feature_corners(const Mesh& m, const ConstrainedMap& constrained, std::optional<double> window,
+                          CornerMap& corner) {
+  const double sharp = std::cos(45 * std::numbers::pi / 180);
+  const auto turn_cosine_between = [](const Point& before, const Point& p, const Point& after) {
+    const Vector in = p - before, onward = after - p;
+    return in * onward / std::sqrt(in.squared_length() * onward.squared_length());
+  };
+  if (!window) {
+    for (Vertex v : m.vertices()) {
+      std::vector<Vertex> along;
+      for (Halfedge h : CGAL::halfedges_around_source(v, m))
+        if (constrained[m.edge(h)]) along.push_back(m.target(h));
+      if (!along.empty())
+        corner[v] =
+            along.size() != 2 || internal::feature_turns_sharply(m.point(along[0]), m.point(v), m.point(along[1]), 45);
+    }
+    return;
+  }
+  // Cosine of the turn at each vertex through which the polyline runs a window each way.
+  std::vector<double> turn_cosine(m.number_of_vertices(), 1.0);
+  std::vector<std::vector<Vertex>> nearby(m.number_of_vertices());
+  for (Vertex v : m.vertices()) {
+    std::vector<Halfedge> out;
+    for (Halfedge h : CGAL::halfedges_around_source(v, m))
+      if (constrained[m.edge(h)]) out.push_back(h);
+    if (out.size() == 2) {
+      auto [before, reached_before] = run_along_feature(m, constrained, out[0], *window);
+      auto [after, reached_after] = run_along_feature(m, constrained, out[1], *window);
+      // A corner turns at the vertex itself too: a smooth curve (a vase's rim) turns by 45 degrees
+      // a cell away where its radius is under 1.3 cells, and the turn's maximum there is arbitrary.
+      const bool turns_here =
+          internal::feature_turns_sharply(m.point(m.target(out[0])), m.point(v), m.point(m.target(out[1])), 45);
+      if (!reached_before || !reached_after || !turns_here) continue;
+      turn_cosine[v.idx()] = turn_cosine_between(m.point(before.back()), m.point(v), m.point(after.back()));
+      nearby[v.idx()] = std::move(before);
+      nearby[v.idx()].insert(nearby[v.idx()].end(), after.begin(), after.end());
+    } else if (out.size() >= 3) {
+      std::size_t long_runs = 0;
+      for (Halfedge h : out) long_runs += run_along_feature(m, constrained, h, *window).second;
+      corner[v] = long_runs >= 3;
+    }
+  }
+  for (Vertex v : m.vertices()) {
+    if (!(turn_cosine[v.idx()] < sharp)) continue;
+    corner[v] = std::none_of(nearby[v.idx()].begin(), nearby[v.idx()].end(),
+                             [&](Vertex w) { return turn_cosine[w.idx()] < turn_cosine[v.idx()]; });
+  }
+}
+
 struct FeatureTriangles {
   Mesh mesh;
   std::vector<bool> feature_edge;   // per edge index: boundary or sharp
@@ -69,7 +158,7 @@ struct FeatureTriangles {
 // target on average, so one more pass at the corrected length (from the first pass's triangles,
 // whose constrained edges stay marked) lands within ~10%; `length` is then the corrected one.
 FeatureTriangles isotropic_triangles(const Mesh& reference, double& length, double sharp_angle_deg,
-                                     std::optional<std::size_t> quads_wanted = {}) {
+                                     bool corners_at_cell_scale, std::optional<std::size_t> quads_wanted = {}) {
   FeatureTriangles out;
   Mesh& triangles = out.mesh;
   triangles = reference;
@@ -80,17 +169,9 @@ FeatureTriangles isotropic_triangles(const Mesh& reference, double& length, doub
     if (triangles.is_border(e)) constrained[e] = true;
   }
   // The polylines' corners stay: CGAL collapses constrained edges, and so cut acute corners off.
-  // A turn over 45 degrees (a square's corner or sharper) is one; smaller turns, as along a
-  // scanned hole's jagged border, are the remesher's to smooth.
   auto corner = triangles.add_property_map<Vertex, bool>("v:remesh_corner", false).first;
-  for (Vertex v : triangles.vertices()) {
-    std::vector<Vertex> along;
-    for (Halfedge h : CGAL::halfedges_around_target(v, triangles))
-      if (constrained[triangles.edge(h)]) along.push_back(triangles.source(h));
-    if (along.empty()) continue;
-    corner[v] = along.size() != 2 || internal::feature_turns_sharply(triangles.point(along[0]), triangles.point(v),
-                                                                     triangles.point(along[1]), 45);
-  }
+  mark_feature_corners(triangles, constrained, corners_at_cell_scale ? std::optional<double>(length) : std::nullopt,
+                       corner);
   const auto remesh = [&] {
     PMP::isotropic_remeshing(faces(triangles), length, triangles,
                              CGAL::parameters::number_of_iterations(4)
@@ -154,7 +235,7 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
     // Quads of the lattice are split in four: its spacing is the cell, 2 quad edges.
     const double spacing = options.cell ? *options.cell : std::sqrt(4 * area / double(*options.quads));
     double fine_edge = spacing / 2;
-    FeatureTriangles fine = isotropic_triangles(reference, fine_edge, options.sharp_angle_deg);
+    FeatureTriangles fine = isotropic_triangles(reference, fine_edge, options.sharp_angle_deg, false);
     const internal::CrossField fine_field = internal::smooth_cross_field(fine.mesh, fine.feature_edge);
     const internal::PositionField positions = internal::smooth_position_field(
         fine.mesh, fine_field, fine.feature_point,
@@ -186,7 +267,7 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
       on_lattice = true;
     }
   }
-  if (!on_lattice) triangles = isotropic_triangles(reference, edge, options.sharp_angle_deg, options.quads);
+  if (!on_lattice) triangles = isotropic_triangles(reference, edge, options.sharp_angle_deg, true, options.quads);
   result.field_aligned = on_lattice;
   result.sharp_edges = triangles.sharp_edges;
   result.cell = edge;
