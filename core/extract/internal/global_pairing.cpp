@@ -999,8 +999,9 @@ GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, cons
 
   // The strict search from each other start, without the fusion (which would pull it towards the
   // restarts, `up` among them); the best one that keeps both counts of `up` is kept if it does
-  // better than the first start's.
+  // better than the first start's (options.anneal_every_start: every one that keeps them).
   std::unique_ptr<Start> other;
+  std::vector<std::unique_ptr<Start>> others;
   std::vector<std::size_t> taken;
   for (const auto& entry : ranked) {
     const std::size_t i = entry.second;  // not a structured binding: clang 14 cannot capture one
@@ -1012,17 +1013,23 @@ GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, cons
     add_stats(start->search->stats(), {});
     if (start->search->paired_quads() < floor_paired || start->search->internally_paired_quads() < floor_inner)
       continue;
-    if (start->search->better_than(*first->search) && (!other || start->search->better_than(*other->search)))
+    if (options.anneal_every_start)
+      others.push_back(std::move(start));
+    else if (start->search->better_than(*first->search) && (!other || start->search->better_than(*other->search)))
       other = std::move(start);
   }
-  // Both anneal, the first start exactly as it would alone: the result is never below that.
-  for (Start* start : {first.get(), other.get()}) {
-    if (start == nullptr) continue;
-    const GlobalPairingStats before = start->search->stats();
-    start->search->anneal_and_descend(options);
-    add_stats(start->search->stats(), before);
+  if (other) others.push_back(std::move(other));
+  // All anneal, the first start exactly as it would alone: the result is never below that.
+  const auto anneal = [&](Start& start) {
+    const GlobalPairingStats before = start.search->stats();
+    start.search->anneal_and_descend(options);
+    add_stats(start.search->stats(), before);
+  };
+  anneal(*first);
+  for (std::unique_ptr<Start>& start : others) {
+    anneal(*start);
+    if (start->search->better_than(*first->search)) first.swap(start);
   }
-  if (other && other->search->better_than(*first->search)) first.swap(other);
   up = std::move(first->up);
   return stats;
 }

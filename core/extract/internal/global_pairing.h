@@ -26,6 +26,11 @@ struct GlobalPairingOptions {
   // quads than `up` (1: from `up` alone). More starts lose fewer quads (hand 362 -> 272, koala
   // 444 -> 368 with 4; docs/performance.md). PairingOptions::starts sets it.
   std::size_t starts = 4;
+  // Anneal every other start whose strict result keeps both counts of `up`, not only the best one
+  // and only where it beats `up`'s strict result. Never below the default (which `up` anneals as
+  // alone); lost quads at seed 1 / 7 hand 272 -> 267, skull 428 -> 419, horse seed 7 478 -> 468,
+  // for up to 4 annealings instead of 2 where other starts qualify (docs/performance.md).
+  bool anneal_every_start = false;
 };
 
 // Improves `up`, a pairing of `mesh`, in place. A move replaces the pairing on a region: by that
@@ -39,7 +44,8 @@ struct GlobalPairingOptions {
 // the strict moves again. The proposals that internally pair more quads than `up` are also
 // started from (options.starts), with the strict moves but no fusion; the best of them that is better
 // than `up`'s strict result and keeps both of `up`'s counts is annealed too, and the better of
-// the two results is kept, so the result is never below that of `up` alone (starts = 1).
+// the two results is kept, so the result is never below that of `up` alone (starts = 1)
+// (options.anneal_every_start: every one that keeps both counts is annealed, the best kept).
 // Deterministic: the same input and seed give the same output.
 // \pre `up` and the proposals pair only edge-adjacent quads of `mesh`, the same halfedge on both faces.
 GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, const std::vector<BowTieUp>& proposals,

@@ -270,7 +270,7 @@ TEST(GlobalPairingStarts, never_below_one_start_and_deterministic) {
   };
   // Single greedy restarts as proposals; the start is the one with the most paired quads.
   std::vector<internal::BowTieUp> proposals;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
     PairingOptions options;
     options.method = PairingMethod::greedy;
     options.restarts = 1;
@@ -286,23 +286,39 @@ TEST(GlobalPairingStarts, never_below_one_start_and_deterministic) {
   bool other_start_better = false;
   for (const internal::BowTieUp& proposal : proposals) other_start_better |= counts(proposal).first > start.first;
   EXPECT_TRUE(other_start_better) << "the test needs a proposal better than the start";
-  const auto improved = [&](std::size_t starts, std::uint64_t seed) {
+  internal::GlobalPairingStats stats;
+  const auto improved = [&](std::size_t starts, std::uint64_t seed, bool every = false) {
     internal::BowTieUp up = proposals[first];
-    internal::improve_pairing_globally(quads, up, proposals,
-                                       {.seed = seed, .annealing_moves_per_quad = 2, .starts = starts});
+    stats = internal::improve_pairing_globally(
+        quads, up, proposals,
+        {.seed = seed, .annealing_moves_per_quad = 2, .starts = starts, .anneal_every_start = every});
     return up;
+  };
+  // Whether a is at least b: more internally paired, or as many and at least as many paired.
+  const auto at_least = [](std::pair<std::size_t, std::size_t> a, std::pair<std::size_t, std::size_t> b) {
+    return a.first > b.first || (a.first == b.first && a.second >= b.second);
   };
   for (std::uint64_t seed : {1u, 7u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const internal::BowTieUp one = improved(1, seed), four = improved(4, seed);
+    const std::size_t tried_with_four = stats.tried_moves;
     const auto a = counts(one), b = counts(four);
     EXPECT_GE(a.first, start.first);
     EXPECT_GE(a.second, start.second);
     EXPECT_GE(b.first, start.first);
     EXPECT_GE(b.second, start.second);
-    EXPECT_TRUE(b.first > a.first || (b.first == a.first && b.second >= a.second))
-        << "four starts " << b.first << " / " << b.second << ", one " << a.first << " / " << a.second;
+    EXPECT_TRUE(at_least(b, a)) << "four starts " << b.first << " / " << b.second << ", one " << a.first << " / "
+                                << a.second;
     EXPECT_EQ(four, improved(4, seed));
+    // Every qualifying start annealed (GlobalPairingOptions::anneal_every_start): more annealing
+    // here, never below the best other start alone, deterministic.
+    const internal::BowTieUp every = improved(4, seed, true);
+    EXPECT_GT(stats.tried_moves, tried_with_four) << "the test needs more than one other start annealed";
+    const auto c = counts(every);
+    EXPECT_GE(c.second, start.second);
+    EXPECT_TRUE(at_least(c, b)) << "every start " << c.first << " / " << c.second << ", four " << b.first << " / "
+                                << b.second;
+    EXPECT_EQ(every, improved(4, seed, true));
   }
 }
 
