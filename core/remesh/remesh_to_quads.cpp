@@ -7,6 +7,7 @@
 #include "core/remesh/internal/consistent_lattice_steps.h"
 #include "core/remesh/internal/cross_field.h"
 #include "core/remesh/internal/feature_corners.h"
+#include "core/remesh/internal/merge_lone_triangles.h"
 #include "core/remesh/internal/pair_triangles.h"
 #include "core/remesh/internal/position_field.h"
 #include "core/remesh/internal/relax_quads.h"
@@ -293,7 +294,15 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
     for (const Point& p : points) soup.points.push_back({p.x(), p.y(), p.z()});
     soup.faces = std::move(faces);
     Mesh paired = checked(soup, {.allow_non_quads = true, .require_quads = false});
-    result.rotated_edges = internal::rotate_quad_edges(paired, is_feature_edge);
+    // Lone triangles merged where two meet, and edges rotated; rotations move lone triangles and
+    // may bring two together, so both once more.
+    std::size_t merged = 0;
+    for (int round = 0; round < 2; ++round) {
+      const internal::LoneTriangleMerges merges = internal::merge_lone_triangles(paired, is_feature_edge, projection);
+      merged += merges.into_a_quad + merges.across_a_quad;
+      result.rotated_edges += internal::rotate_quad_edges(paired, is_feature_edge, projection);
+    }
+    result.unpaired_triangles -= 2 * merged;
     faces.clear();
     for (Face f : paired.faces()) {
       auto& face = faces.emplace_back();

@@ -19,6 +19,38 @@ PolygonSoup cube_soup() {
                    {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}});
 }
 
+// An octahedron subdivided n times and pushed onto the sphere.
+PolygonSoup sphere_soup(int levels, double radius) {
+  PolygonSoup s{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+                {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> middle;
+    auto mid = [&](std::size_t a, std::size_t b) {
+      auto [it, added] = middle.try_emplace({std::min(a, b), std::max(a, b)}, s.points.size());
+      if (added) {
+        std::array<double, 3> p;
+        for (int i = 0; i < 3; ++i) p[i] = 0.5 * (s.points[a][i] + s.points[b][i]);
+        s.points.push_back(p);
+      }
+      return it->second;
+    };
+    std::vector<std::vector<std::size_t>> faces;
+    for (const auto& f : s.faces) {
+      const std::size_t ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
+      faces.push_back({f[0], ab, ca});
+      faces.push_back({ab, f[1], bc});
+      faces.push_back({ca, bc, f[2]});
+      faces.push_back({ab, bc, ca});
+    }
+    s.faces = std::move(faces);
+  }
+  for (auto& p : s.points) {
+    const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (double& c : p) c *= radius / n;
+  }
+  return s;
+}
+
 PolygonSoup joined_soups(PolygonSoup a, const PolygonSoup& b, const std::array<double, 3>& shift) {
   const std::size_t offset = a.points.size();
   for (const auto& p : b.points) a.points.push_back({p[0] + shift[0], p[1] + shift[1], p[2] + shift[2]});

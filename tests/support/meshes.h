@@ -18,6 +18,10 @@ PolygonSoup make_soup(std::vector<std::array<double, 3>> points, std::vector<std
 // Unit cube [0,1]^3 as 6 quads oriented outwards.
 PolygonSoup cube_soup();
 
+// An octahedron subdivided `levels` times (each triangle into four) and pushed onto the sphere:
+// vertices of valence 4 (the octahedron's six) and 6.
+PolygonSoup sphere_soup(int levels, double radius);
+
 // Both soups in one (b's vertices numbered after a's), b moved by `shift`.
 PolygonSoup joined_soups(PolygonSoup a, const PolygonSoup& b, const std::array<double, 3>& shift);
 

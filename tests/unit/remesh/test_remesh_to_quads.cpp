@@ -37,38 +37,6 @@ PolygonSoup triangulated(const PolygonSoup& soup) {
   return t;
 }
 
-// An octahedron subdivided n times and pushed onto the sphere.
-PolygonSoup sphere(int levels, double radius) {
-  PolygonSoup s{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
-                {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}}};
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> middle;
-    auto mid = [&](std::size_t a, std::size_t b) {
-      auto [it, added] = middle.try_emplace({std::min(a, b), std::max(a, b)}, s.points.size());
-      if (added) {
-        std::array<double, 3> p;
-        for (int i = 0; i < 3; ++i) p[i] = 0.5 * (s.points[a][i] + s.points[b][i]);
-        s.points.push_back(p);
-      }
-      return it->second;
-    };
-    std::vector<std::vector<std::size_t>> faces;
-    for (const auto& f : s.faces) {
-      const std::size_t ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
-      faces.push_back({f[0], ab, ca});
-      faces.push_back({ab, f[1], bc});
-      faces.push_back({ca, bc, f[2]});
-      faces.push_back({ab, bc, ca});
-    }
-    s.faces = std::move(faces);
-  }
-  for (auto& p : s.points) {
-    const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    for (double& c : p) c *= radius / n;
-  }
-  return s;
-}
-
 // The surface of a 5 x 3 x 1 plate of unit cubes with two cells missing: genus 2, sharp edges.
 PolygonSoup genus_two_plate() {
   auto solid = [](int x, int y, int z) {
@@ -172,13 +140,13 @@ struct Surface {
 std::vector<Surface> generated_surfaces() {
   const PolygonSoup torus = triangulated(polygon_soup_of(make_torus(24, 12, 2.0, 0.75)));
   return {
-      {"sphere", sphere(4, 1.0), 0.25},
+      {"sphere", test::sphere_soup(4, 1.0), 0.25},
       {"quad torus", polygon_soup_of(make_torus(30, 14, 2.0, 0.75)), 0.4},
       {"triangle torus", torus, 0.4},
       {"open disc", triangulated(polygon_soup_of(make_grid(12, 9, 0.5))), 0.6},
       {"open tube", triangulated(polygon_soup_of(make_cylinder(20, 10, 1.0, 2.0))), 0.35},
       {"genus two plate", triangulated(genus_two_plate()), 0.4},
-      {"sphere and torus", test::joined_soups(sphere(3, 1.0), torus, {5, 0, 0}), 0.3},
+      {"sphere and torus", test::joined_soups(test::sphere_soup(3, 1.0), torus, {5, 0, 0}), 0.3},
   };
 }
 
@@ -308,7 +276,7 @@ TEST(Remesh, field_lattice_leaves_fewer_singular_vertices_than_the_triangle_pair
     double cell, field_at_least;
   };
   for (const Case& c : {Case{"open tube", triangulated(polygon_soup_of(make_cylinder(40, 20, 1.0, 2.0))), 0.2, 0.98},
-                        Case{"sphere", sphere(5, 1.0), 0.12, 0.93}}) {
+                        Case{"sphere", test::sphere_soup(5, 1.0), 0.12, 0.93}}) {
     const Mesh input = checked(c.soup);
     RemeshOptions pairing = with_cell(c.cell);
     pairing.method = RemeshMethod::triangle_pairing;
@@ -326,7 +294,7 @@ TEST(Remesh, field_lattice_leaves_fewer_singular_vertices_than_the_triangle_pair
 }
 
 TEST(Remesh, quad_count_is_about_what_was_asked) {
-  const Mesh input = checked(sphere(4, 1.0));
+  const Mesh input = checked(test::sphere_soup(4, 1.0));
   for (std::size_t quads : {200, 1000, 4000}) {
     const RemeshResult r = remesh_to_quads(input, with_quads(quads));
     EXPECT_GT(r.quads.number_of_faces(), quads * 0.7) << quads;
@@ -336,7 +304,7 @@ TEST(Remesh, quad_count_is_about_what_was_asked) {
 }
 
 TEST(Remesh, component_smaller_than_a_cell_is_kept_and_reported) {
-  const Mesh input = checked(test::joined_soups(sphere(3, 1.0), sphere(1, 0.05), {3, 0, 0}));
+  const Mesh input = checked(test::joined_soups(test::sphere_soup(3, 1.0), test::sphere_soup(1, 0.05), {3, 0, 0}));
   const RemeshResult r = remesh_to_quads(input, with_cell(0.3));
   EXPECT_EQ(r.small_components, 1u);
   expect_valid_remesh(input, r, 0.3, "sphere with a speck");
@@ -351,7 +319,7 @@ TEST(Remesh, same_seed_same_mesh) {
 }
 
 TEST(Remesh, refuses_bad_options_naming_the_field) {
-  const Mesh input = checked(sphere(2, 1.0));
+  const Mesh input = checked(test::sphere_soup(2, 1.0));
   auto field_of = [&](const RemeshOptions& o) {
     try {
       remesh_to_quads(input, o);
