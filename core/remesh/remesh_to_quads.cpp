@@ -7,6 +7,7 @@
 #include "core/remesh/internal/consistent_lattice_steps.h"
 #include "core/remesh/internal/cross_field.h"
 #include "core/remesh/internal/feature_corners.h"
+#include "core/remesh/internal/flip_folded_triangles.h"
 #include "core/remesh/internal/merge_lone_triangles.h"
 #include "core/remesh/internal/pair_triangles.h"
 #include "core/remesh/internal/position_field.h"
@@ -267,7 +268,10 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
       on_lattice = true;
     }
   }
-  if (!on_lattice) triangles = isotropic_triangles(reference, edge, options.sharp_angle_deg, true, options.quads);
+  if (!on_lattice) {
+    triangles = isotropic_triangles(reference, edge, options.sharp_angle_deg, true, options.quads);
+    internal::flip_folded_triangles(triangles.mesh, triangles.feature_edge, projection);
+  }
   result.field_aligned = on_lattice;
   result.sharp_edges = triangles.sharp_edges;
   result.cell = edge;

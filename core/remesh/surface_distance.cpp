@@ -66,8 +66,7 @@ SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const internal::S
   for (Face f : a.faces()) {
     std::vector<Point> corners;
     for (Vertex v : CGAL::vertices_around_face(a.halfedge(f), a)) corners.push_back(a.point(v));
-    const internal::FaceShape shape = internal::shape_of_polygon(corners);
-    d.faces_against += shape.normal * surface_b.closest(internal::mean_point(corners)).normal <= 0 ? 1 : 0;
+    d.faces_against += internal::faces_against(corners, surface_b) ? 1 : 0;
   }
   return d;
 }

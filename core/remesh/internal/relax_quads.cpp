@@ -63,6 +63,15 @@ Point mean_point(const std::vector<Point>& points) {
 
 bool is_convex_face(const Mesh& m, Face f) { return shape_of_polygon(corners_of(m, f)).convex; }
 
+bool faces_against(const std::vector<Point>& corners, const SurfaceProjection& surface) {
+  return shape_of_polygon(corners).normal * surface.closest(mean_point(corners)).normal <= 0;
+}
+
+bool faces_against(const std::vector<Point>& corners, const SurfaceProjection& surface, Face start,
+                   SurfaceProjection::WalkMemory& memory) {
+  return shape_of_polygon(corners).normal * surface.closest_by_walk(mean_point(corners), start, memory).normal <= 0;
+}
+
 void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjection& surface, double edge_length,
                  int sweeps) {
   // Each face's reference is the input surface's normal where the face lies, so that a face the
@@ -78,15 +87,25 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
     return hit;
   };
   std::vector<Vector> reference(m.number_of_faces());
+  std::vector<Face> reference_face(m.number_of_faces());
   Face previous;
   for (Face f : m.faces()) {
     const SurfaceProjection::Hit hit = surface.closest_by_walk(mean_point(corners_of(m, f)), previous, memory);
-    reference[f.idx()] = hit.normal, previous = hit.face;
+    reference[f.idx()] = hit.normal, reference_face[f.idx()] = previous = hit.face;
   }
   const double max_gap2 = 0.25 * edge_length * edge_length;
+  // A face is spoilt when it is folded against the surface (as surface_distance counts it) or
+  // not convex; the faces spoilt before the relaxation are those it may leave spoilt.
+  std::vector<Point> corners;
+  const auto spoilt = [&](Face f) {
+    corners_of(m, f, corners);
+    return !shape_of_polygon(corners).convex || faces_against(corners, surface, reference_face[f.idx()], memory);
+  };
+  std::vector<Point> start(m.points().begin(), m.points().end());
+  std::vector<bool> spoilt_at_start(m.number_of_faces());
+  for (Face f : m.faces()) spoilt_at_start[f.idx()] = spoilt(f);
   // Moving v to `target` keeps every face around it convex, not turned (further) against the
   // surface, and no sharper than it was or than 30 degrees.
-  std::vector<Point> corners;
   const auto keeps_faces = [&](Vertex v, const Point& target) {
     for (Face f : CGAL::faces_around_target(m.halfedge(v), m)) {
       const FaceShape before = shape_of_polygon(corners_of(m, f, corners));
@@ -151,6 +170,19 @@ void relax_quads(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjectio
           break;
         }
       }
+    }
+  }
+  // The moves were judged against each face's reference normal, fixed at the start, and one at a
+  // time; a face can still end folded against the surface where it now lies (a thin part, a
+  // place where the input crosses itself). Such a face, and one left not convex by moves of
+  // different corners, takes its corners back to where they started, until no face is spoilt
+  // that was not before: with every corner back, each face is as it started, so this ends.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (Face f : m.faces()) {
+      if (spoilt_at_start[f.idx()] || !spoilt(f)) continue;
+      for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m))
+        if (m.point(v) != start[v.idx()]) m.point(v) = start[v.idx()], changed = true;
     }
   }
 }

@@ -2,6 +2,8 @@
 // towards the mean of its faces' centres, within its tangent plane, then onto the surface. A
 // move is kept only if every face around the vertex stays convex, does not turn (further) against
 // the surface's normal, and its sharpest corner gets no sharper than it was (or than 30 degrees).
+// Last, every face that ends folded against the surface or not convex, though it was neither
+// before, takes its corners back to where they started: the relaxation folds no quad.
 #pragma once
 
 #include "core/mesh/mesh_types.h"
@@ -22,6 +24,13 @@ struct FaceShape {
   Vector normal;          // Newell normal (length: twice the projected area)
 };
 FaceShape shape_of_polygon(const std::vector<Point>& corners);
+
+/// Whether a face with these corners is turned against `surface`: its normal points away from the
+/// surface's normal at the point closest to its centre (what surface_distance counts as folded).
+/// With `start`, the search walks from that face (the same answer, see nearest_by_walk).
+bool faces_against(const std::vector<Point>& corners, const SurfaceProjection& surface);
+bool faces_against(const std::vector<Point>& corners, const SurfaceProjection& surface, Face start,
+                   SurfaceProjection::WalkMemory& memory);
 
 /// The mean of the points.
 Point mean_point(const std::vector<Point>& points);

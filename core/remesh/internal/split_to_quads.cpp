@@ -53,8 +53,14 @@ SplitQuads split_to_quads(const std::vector<Point>& points, const std::vector<st
     for (std::size_t i = 0; i < k; ++i) result.quads.faces.push_back({face[i], mid[i], centre, mid[(i + k - 1) % k]});
   }
   // Near a crease, projections of neighbouring new points can meet: a face whose quads are no
-  // longer convex, or have a corner under 10 degrees, takes its new points back to where the
+  // longer convex, have a corner under 10 degrees, or face against the surface where they lie (a
+  // thin part: the closest point was on its other side), takes its new points back to where the
   // split put them (convex quads of the convex face), until no face changes.
+  const auto folds_where_unprojected_does_not = [&](std::size_t q) {
+    std::vector<Point> c, flat;
+    for (std::size_t v : result.quads.faces[q]) c.push_back(out[v]), flat.push_back(unprojected[v]);
+    return faces_against(c, surface, previous, memory) && !faces_against(flat, surface, previous, memory);
+  };
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t first = 0; first < result.quads.faces.size();) {  // one face's quads: same centre
@@ -66,7 +72,7 @@ SplitQuads split_to_quads(const std::vector<Point>& points, const std::vector<st
         std::vector<Point> c;
         for (std::size_t v : result.quads.faces[q]) c.push_back(out[v]);
         const FaceShape shape = shape_of_polygon(c);
-        bad = !shape.convex || shape.sharpest < 10;
+        bad = !shape.convex || shape.sharpest < 10 || folds_where_unprojected_does_not(q);
       }
       if (bad) {
         for (std::size_t q = first; q < first + corners; ++q)

@@ -6,6 +6,7 @@
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/mesh_measures.h"
 #include "core/mesh/models.h"
+#include "core/remesh/internal/relax_quads.h"
 #include "core/remesh/internal/surface_projection.h"
 #include "core/remesh/internal/triangulate.h"
 #include "core/remesh/quad_mesh_quality.h"
@@ -362,6 +363,44 @@ TEST_P(RemeshSharedMesh, keeps_its_topology_with_the_lattice_flow) {
   options.lattice_flow = true;
   const RemeshResult r = remesh_to_quads(input, options);
   expect_valid_remesh(input, r, r.cell, GetParam(), true);
+}
+
+// The relaxation folds no quad. Its moves are judged one at a time against the normal where each
+// face first lay, so a face could end turned against the surface where it then lies: on main
+// (2026-12-20) the pairing route at the lattice's cell (12.8 mm, the meshes 100 mm long) came out
+// of the relaxation with more folded quads than the split left, hand 20 -> 22, penguin 15 -> 17,
+// fish 2 -> 4. Here the route's quads without sweeps are relaxed with every vertex free (the
+// route keeps feature vertices fixed): no face may end folded that was not folded before.
+TEST(RemeshSharedData, relaxation_folds_no_quad_that_was_not_folded) {
+  for (const std::string name : {"hand_lowres.obj", "penguin_control_mesh.obj", "fish_control_mesh.obj"}) {
+    SCOPED_TRACE(name);
+    AUXMESH_SHARED_FILE_OR_SKIP(file, name);
+    Mesh input = checked(read_polygon_soup(file));
+    scale_about_origin(input, 100 / longest_side(input));  // as `--size 100`
+    RemeshOptions options = with_cell(12.8);
+    options.method = RemeshMethod::triangle_pairing;
+    options.relaxation_sweeps = 0;
+    Mesh quads = remesh_to_quads(input, options).quads;
+    Mesh reference = input;
+    internal::triangulate_polygons(reference);
+    const internal::SurfaceProjection surface(reference);
+    const auto folded = [&] {
+      std::vector<bool> against;
+      for (Face f : quads.faces()) {
+        std::vector<Point> corners;
+        for (Vertex v : CGAL::vertices_around_face(quads.halfedge(f), quads)) corners.push_back(quads.point(v));
+        against.push_back(internal::faces_against(corners, surface));
+      }
+      return against;
+    };
+    const std::vector<bool> before = folded();
+    internal::relax_quads(quads, std::vector<bool>(quads.number_of_vertices(), false), surface, 6.4, 8);
+    const std::vector<bool> after = folded();
+    std::size_t newly_folded = 0;
+    for (std::size_t i = 0; i < after.size(); ++i) newly_folded += after[i] && !before[i];
+    EXPECT_EQ(newly_folded, 0u);
+    EXPECT_NO_THROW(build_checked_mesh(polygon_soup_of(quads), name)) << "the relaxed quads are no valid mesh";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RemeshSharedMesh,
