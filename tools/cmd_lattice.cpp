@@ -1,6 +1,7 @@
 // auxmesh lattice IN -o OUT: quad mesh (extraction first) or any polygon mesh -> printable
 // strut lattice, checked exactly before it is written.
 #include "core/lattice/lattice.h"
+#include "core/lattice/open_faces_by_moving_corners.h"
 #include "core/lattice/print_orientation.h"
 #include "core/lattice/printable_struts.h"
 #include "core/mechanics/bow_tie_mesh_mechanics.h"
@@ -63,6 +64,7 @@ struct LatticeCommand {
   StrutPrinter strut_printer;
   bool width_given = false, thickness_given = false;
   bool single_wall = false;
+  bool keep_corners = false;
 
   // --nozzle: struts of whole extrusion lines (two when no size is given); --printer or --nozzle:
   // struts the printer cannot make are refused before anything is built.
@@ -159,14 +161,15 @@ struct LatticeCommand {
     // A mesh taken as it is had no extraction: its extraction counts are all zero.
     nlohmann::json extraction = extraction_report(ExtractResult{});
     std::vector<BowTieCell> cells;  // each bow tie's own pattern, for the predicted elasticity
+    Mesh quads;                     // what the bow tie mesh was extracted from (its corners move along its edges)
     if (route == Route::extract) {
       if (non_quads > 0)
         std::cerr << input.string() << ": " << non_quads << " of " << soup.faces.size()
                   << " faces are not quads: they become gap faces\n";
       extracted = extract_bow_ties(mesh, extract);
       print_extraction_table(std::cerr, input.string(), *extracted);
-      cells = local_bow_tie_cells(mesh, extracted->bow_tie_mesh, lattice.strut_width);
       if (wants_report(report)) extraction = extraction_report(*extracted);
+      quads = std::move(mesh);
       mesh = std::move(extracted->bow_tie_mesh);
     } else if (!direct) {
       std::cerr << input.string() << ": " << (as_is ? "--as-is" : "not a quad mesh") << ": its "
@@ -174,13 +177,28 @@ struct LatticeCommand {
     }
     if (!remesh) {
       factor = scale_mesh(mesh, size, scale);
-      for (BowTieCell& c : cells) {
-        c.quad_width_mm *= factor;
-        c.quad_height_mm *= factor;
-      }
+      if (factor != 1.0 && extracted) scale_about_origin(quads, factor);
     }
     check_extent(longest_side(mesh));
+    std::optional<CornerOpening> opening;
+    if (extracted && !keep_corners) {
+      CornerOpeningOptions corner_opening;
+      corner_opening.strut_width = lattice.strut_width;
+      corner_opening.strut_thickness = lattice.strut_thickness;
+      opening = open_faces_by_moving_corners(quads, mesh, corner_opening);
+    }
+    // At the print size, with the corners where the lattice puts them.
+    if (extracted) cells = local_bow_tie_cells(quads, mesh, lattice.strut_width);
     LatticeResult result = build_lattice(mesh, lattice);
+    if (opening && opening->moved_corners > 0)
+      result.repairs.insert(
+          result.repairs.begin(),
+          {RepairAction::moved_corners, opening->moved_corners,
+           "warning: bow tie corners moved along their quad edges (their attraction changed locally) so that " +
+               std::to_string(opening->opened_faces) + " of " + std::to_string(opening->narrow_faces) +
+               " faces too narrow for the struts open, and " + std::to_string(opening->straightened_faces) + " of " +
+               std::to_string(opening->leaning_faces) +
+               " whose hole walls leaned into each other no longer do (--keep-corners: not moved)"});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Overhangs for each candidate direction; --orient auto turns the solid (exactly: axis swaps)
     // so that the one needing the least support is up.
@@ -217,6 +235,12 @@ struct LatticeCommand {
     if (wants_report(report)) {
       nlohmann::json j = lattice_report(extraction, extracted.has_value(), result, factor, seconds);
       if (remeshed) j["remesh"] = remesh_report(*remeshed, factor);
+      if (opening)
+        j["corner_opening"] = {{"narrow_faces", opening->narrow_faces},
+                               {"opened_faces", opening->opened_faces},
+                               {"leaning_faces", opening->leaning_faces},
+                               {"straightened_faces", opening->straightened_faces},
+                               {"moved_corners", opening->moved_corners}};
       if (direct) {
         for (const char* quad_key : {"quads", "paired_quads", "internally_paired_quads"}) j.erase(quad_key);
         nlohmann::json t = triangle_extraction_report(*direct);
@@ -400,6 +424,8 @@ void add_lattice(CLI::App& app) {
   sub->add_option("--pixel", command->strut_printer.pixel_mm, "sla: the display's pixel, mm")->capture_default_str();
   sub->add_option("--min-wall", command->strut_printer.min_wall_mm, "sla: thinnest wall the resin holds, mm")
       ->capture_default_str();
+  sub->add_flag("--keep-corners", command->keep_corners,
+                "keep the bow tie corners where the attractions put them (no corner moved to open a narrow face)");
   add_extract_options(*sub, command->extract);
   add_triangle_options(*sub, command->triangles);
   sub->add_option("--material", command->material,

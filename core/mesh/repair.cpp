@@ -4,6 +4,7 @@ namespace auxmesh {
 
 std::string_view to_string(RepairAction action) {
   switch (action) {
+    case RepairAction::moved_corners: return "moved_corners";
     case RepairAction::filled_narrow_faces: return "filled_narrow_faces";
     case RepairAction::clamped_narrow_faces: return "clamped_narrow_faces";
     case RepairAction::filled_curved_faces: return "filled_curved_faces";

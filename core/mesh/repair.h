@@ -10,6 +10,7 @@ namespace auxmesh {
 
 enum class RepairAction : std::uint8_t {
   // Lattice (core/lattice/lattice.h), in the order they are tried.
+  moved_corners,           // bow tie corners moved along their input edges to open narrow faces
   filled_narrow_faces,     // faces whose hole cannot open at the full strut width, closed
   clamped_narrow_faces,    // ... or opened smaller (NarrowFacePolicy::clamp)
   filled_curved_faces,     // faces too curved for an inset hole, closed by a least-area cap

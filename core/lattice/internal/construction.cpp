@@ -254,6 +254,37 @@ struct TopBottom {
   Vertex top, bottom;
 };
 
+// Frame::face_is_flat of the polygon `points` with Newell normal `newell`; `triangles` gets its
+// least-area triangulation (of curved faces: their caps). Least area with every triangle facing
+// the side of the Newell normal; for faces whose Newell normal means little (a band around a
+// tube: curved faces), least area alone.
+bool polygon_is_flat(const std::vector<Point>& points, const Vector& newell,
+                     std::vector<std::array<std::size_t, 3>>& triangles) {
+  const auto twice_area = [&](const std::array<std::size_t, 3>& t) {
+    return std::sqrt(CGAL::cross_product(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]).squared_length());
+  };
+  const auto triangulate = [&](bool facing_newell) {
+    triangles.clear();
+    const bool done = triangulate_least_area(
+        points,
+        [&](std::size_t a, std::size_t b, std::size_t c) {
+          const Vector normal = CGAL::cross_product(points[b] - points[a], points[c] - points[a]);
+          return facing_newell ? normal * newell > 0 : normal.squared_length() > 0;
+        },
+        triangles);
+    double area = 0;
+    for (const auto& t : triangles) area += twice_area(t);
+    return done ? area : 0.0;
+  };
+  const double newell_area = std::sqrt(newell.squared_length());
+  constexpr double min_flat_ratio = 0.5;  // cos 60 degrees
+  double area = triangulate(true);
+  if (area == 0 || newell_area < min_flat_ratio * area) area = triangulate(false);
+  // Flat faces are capped in their plane by construct(); so is a face with no triangulation
+  // at all (degenerate), with its fan.
+  return area == 0 || newell_area >= min_flat_ratio * area;
+}
+
 }  // namespace
 
 Frame make_frame(const Mesh& mesh) {
@@ -283,32 +314,8 @@ Frame make_frame(const Mesh& mesh) {
     for (std::size_t i = 0; i < k; ++i)
       newell = newell + CGAL::cross_product(points[i] - points[0], points[(i + 1) % k] - points[0]);
     frame.face_normal[f] = unit(newell);
-    // Least area with every triangle facing the side of the Newell normal; for faces whose
-    // Newell normal means little (a band around a tube: curved faces), least area alone.
     std::vector<std::array<std::size_t, 3>> triangles;
-    const auto twice_area = [&](const std::array<std::size_t, 3>& t) {
-      return std::sqrt(CGAL::cross_product(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]).squared_length());
-    };
-    const auto triangulate = [&](bool facing_newell) {
-      triangles.clear();
-      const bool done = triangulate_least_area(
-          points,
-          [&](std::size_t a, std::size_t b, std::size_t c) {
-            const Vector normal = CGAL::cross_product(points[b] - points[a], points[c] - points[a]);
-            return facing_newell ? normal * newell > 0 : normal.squared_length() > 0;
-          },
-          triangles);
-      double area = 0;
-      for (const auto& t : triangles) area += twice_area(t);
-      return done ? area : 0.0;
-    };
-    const double newell_area = std::sqrt(newell.squared_length());
-    constexpr double min_flat_ratio = 0.5;  // cos 60 degrees
-    double area = triangulate(true);
-    if (area == 0 || newell_area < min_flat_ratio * area) area = triangulate(false);
-    // Flat faces are capped in their plane by construct(); so is a face with no triangulation
-    // at all (degenerate), with its fan.
-    frame.face_is_flat[f] = area == 0 || newell_area >= min_flat_ratio * area;
+    frame.face_is_flat[f] = polygon_is_flat(points, newell, triangles);
     if (frame.face_is_flat[f]) {
       for (std::size_t i = 0; i < k; ++i)
         add_corner(mesh.source(ring.halfedges[i]), points[(i + k - 1) % k], points[(i + 1) % k], frame.face_normal[f]);
@@ -383,6 +390,25 @@ InsetCheck check_face_inset(const Mesh& mesh, const Frame& frame, std::size_t r,
   if (!frame.face_is_flat[r]) return {false, {}};
   FaceInset2D face = face_inset_2d(mesh, frame, r, inset);
   return {band_is_embedded(face), std::move(face.diagonal_from_outer)};
+}
+
+bool face_hole_opens(const Mesh& mesh, Face f, double inset) {
+  Frame frame;
+  frame.faces = 1;
+  Ring& ring = frame.rings.emplace_back();
+  Vector newell(0, 0, 0);
+  const Point& first = mesh.point(mesh.source(mesh.halfedge(f)));
+  for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+    ring.halfedges.push_back(h);
+    newell = newell + CGAL::cross_product(mesh.point(mesh.source(h)) - first, mesh.point(mesh.target(h)) - first);
+  }
+  std::vector<Point> points;
+  for (Halfedge h : ring.halfedges) points.push_back(mesh.point(mesh.source(h)));
+  std::vector<std::array<std::size_t, 3>> triangles;
+  if (!(newell.squared_length() > 0) || !polygon_is_flat(points, newell, triangles)) return false;
+  frame.face_normal.push_back(unit(newell));
+  frame.face_is_flat.push_back(true);
+  return band_is_embedded(face_inset_2d(mesh, frame, 0, inset));
 }
 
 Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& parameters, double strut_width,

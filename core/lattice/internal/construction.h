@@ -69,6 +69,10 @@ struct InsetCheck {
 // (2D check in the face plane, exact predicates on the projected coordinates)?
 InsetCheck check_face_inset(const Mesh& polygons, const Frame& frame, std::size_t r, double inset);
 
+// check_face_inset(...).fits for face f of `polygons` as it is now, in its own (Newell) plane,
+// without a frame of the whole mesh (for faces whose corners move). False for a degenerate face.
+bool face_hole_opens(const Mesh& polygons, Face f, double inset);
+
 struct Construction {
   Mesh solid;
   std::vector<TriangleOwner> owner;  // by face index of solid
