@@ -2,8 +2,6 @@
 // the geometry check as its measure; docs/method.md, "Corners moved back").
 #include "core/extract/adjust_bow_tie_corners.h"
 
-#include "core/mesh/mesh_measures.h"
-
 #include <algorithm>
 #include <limits>
 #include <vector>
@@ -93,14 +91,7 @@ class CornerAdjuster {
     region.corners = unique(std::move(region.corners));
     return region;
   }
-  // Against every input face at its corners' origins (what expect_valid_bow_tie_mesh refuses).
-  bool flipped(Face f) const {
-    const Vector n = vector_area(mesh_, f);
-    for (Vertex u : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_))
-      for (Face g : CGAL::faces_around_target(quads_.halfedge(origin_[u]), quads_))
-        if (g != Face() && n * vector_area(quads_, g) > 0) return false;
-    return true;
-  }
+  bool flipped(Face f) const { return turned_against_input(quads_, mesh_, origin_, f); }
 
   // The defects in the region; a face turned against the input outweighs any of them (none is
   // turned before: build_bow_tie_mesh guarantees it, and no move may turn one).

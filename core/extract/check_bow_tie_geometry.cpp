@@ -362,4 +362,13 @@ BowTieGeometryCheck check_bow_tie_geometry(const Mesh& mesh, const BowTieGeometr
   return check;
 }
 
+bool turned_against_input(const Mesh& quads, const Mesh& bow_ties, const Mesh::Property_map<Vertex, Vertex>& origin,
+                          Face f) {
+  const Vector n = vector_area(bow_ties, f);
+  for (Vertex u : CGAL::vertices_around_face(bow_ties.halfedge(f), bow_ties))
+    for (Face g : CGAL::faces_around_target(quads.halfedge(origin[u]), quads))
+      if (g != Face() && n * vector_area(quads, g) > 0) return false;
+  return true;
+}
+
 }  // namespace auxmesh

@@ -58,4 +58,9 @@ Vector mean_normal(const Mesh& mesh, Vertex v);
 std::size_t vertex_defects(const Mesh& mesh, Vertex v, const BowTieGeometryOptions& options = {});
 std::size_t face_defects(const Mesh& mesh, Face f, const BowTieGeometryOptions& options = {});
 
+/// True when face f of a bow tie mesh built from `quads` turns against every input face at its
+/// corners' origins (`origin`: its v:origin_vertex map), what expect_valid_bow_tie_mesh refuses.
+bool turned_against_input(const Mesh& quads, const Mesh& bow_ties, const Mesh::Property_map<Vertex, Vertex>& origin,
+                          Face f);
+
 }  // namespace auxmesh

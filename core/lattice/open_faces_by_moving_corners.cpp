@@ -3,7 +3,6 @@
 #include "core/lattice/open_faces_by_moving_corners.h"
 
 #include "core/lattice/internal/construction.h"
-#include "core/mesh/mesh_measures.h"
 
 #include <algorithm>
 #include <cmath>
@@ -93,9 +92,10 @@ class CornerOpener {
     return a + t * (b - a);
   }
 
-  // A corner that moved along an input edge and still lies where its fraction puts it.
+  // A corner that moved along an input edge and still lies where its fraction puts it (and, unless
+  // allowed, off the border: a border corner moves the border's outer walls too).
   bool movable(Vertex v) const {
-    if (along_[v] == Halfedge()) return false;
+    if (along_[v] == Halfedge() || (mesh_.is_border(v) && !options_.move_border_corners)) return false;
     const double length2 =
         CGAL::squared_distance(quads_.point(quads_.source(along_[v])), quads_.point(quads_.target(along_[v])));
     return CGAL::squared_distance(mesh_.point(v), at_fraction(v, fraction_[v])) <= 1e-18 * length2;
@@ -130,21 +130,14 @@ class CornerOpener {
   bool keeps(const Region& region, Face narrow) const {
     for (std::size_t i = 0; i < region.faces.size(); ++i) {
       const Face f = region.faces[i];
-      if (face_defects(mesh_, f, options_.geometry) > region.face_defects[i] || flipped(f)) return false;
+      if (face_defects(mesh_, f, options_.geometry) > region.face_defects[i] ||
+          turned_against_input(quads_, mesh_, origin_, f))
+        return false;
       if (f != narrow && region.opens[i] && !internal::face_hole_opens(mesh_, f, inset_)) return false;
       if (region.reentrant[i] && !reentrant(f)) return false;
     }
     for (std::size_t i = 0; i < region.corners.size(); ++i)
       if (vertex_defects(mesh_, region.corners[i], options_.geometry) > region.vertex_defects[i]) return false;
-    return true;
-  }
-
-  // Against every input face at its corners' origins (what expect_valid_bow_tie_mesh refuses).
-  bool flipped(Face f) const {
-    const Vector n = vector_area(mesh_, f);
-    for (Vertex u : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_))
-      for (Face g : CGAL::faces_around_target(quads_.halfedge(origin_[u]), quads_))
-        if (g != Face() && n * vector_area(quads_, g) > 0) return false;
     return true;
   }
 

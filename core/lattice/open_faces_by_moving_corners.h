@@ -20,6 +20,9 @@ struct CornerOpeningOptions {
   // Also open faces whose hole opens in their plane but not at the inset plus their walls' lean
   // (the lattice would find those walls colliding and close the face).
   bool open_leaning_faces = true;
+  // Border corners move the border's outer walls with them, which the exact check then finds
+  // colliding (the vase at --cell 26: a face closed for collisions where none was).
+  bool move_border_corners = false;
   int max_moves_per_face = 6;  // corner moves tried in turn on one narrow face
   BowTieGeometryOptions geometry;
 };
@@ -43,7 +46,8 @@ struct CornerOpening {
 /// or fan defect of check_bow_tie_geometry, no face turned against the input), every face there
 /// that opened still opens, and every bow tie there whose waist was shorter than its ends stays
 /// so. A face that cannot be opened for good gets its corners back. Corners that stay at an input
-/// vertex, or that adjust_bow_tie_corners moved off their edge, do not move. Nothing moves where
+/// vertex, that adjust_bow_tie_corners moved off their edge, or on the border (unless
+/// move_border_corners), do not move. Nothing moves where
 /// no face is narrow or leaning. v:origin_fraction follows the moved corners.
 /// \pre `bow_ties` carries the origin properties of build_bow_tie_mesh for `quads`.
 CornerOpening open_faces_by_moving_corners(const Mesh& quads, Mesh& bow_ties, const CornerOpeningOptions& options = {});
