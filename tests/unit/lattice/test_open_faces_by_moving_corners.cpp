@@ -112,7 +112,8 @@ void expect_invariants_kept(const Mesh& quads, const Opened& o, double strut_wid
 }
 
 TEST(OpenFacesByMovingCorners, nothing_moves_where_nothing_is_narrow) {
-  // 6.4 mm quads, 0.8 mm struts: every hole of the regular grid opens (waist 1.6 mm).
+  // 6.4 mm quads, 0.8 mm struts: every bow tie opens (waist 1.6 mm); the one narrow face, a gap
+  // face at the border, opens by no allowed move, so none is kept: the grid keeps its exact geometry.
   const Mesh quads = make_grid(8, 8, 6.4);
   const Opened o = open_corners(quads, 0.8);
   EXPECT_EQ(o.opening.moved_corners, 0u);
