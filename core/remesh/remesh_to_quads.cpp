@@ -3,6 +3,7 @@
 #include "core/mesh/errors.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/mesh_measures.h"
+#include "core/remesh/internal/cancel_singular_pairs.h"
 #include "core/remesh/internal/collapse_to_lattice.h"
 #include "core/remesh/internal/consistent_lattice_steps.h"
 #include "core/remesh/internal/cross_field.h"
@@ -303,6 +304,12 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
   internal::SplitQuads split =
       internal::split_to_quads(points, faces, feature_point, is_feature_edge, projection, edge);
   result.quads = checked(split.quads, {});
+  if (options.cancel_singular_pairs) {
+    const internal::CancelSingularPairsResult cancelled =
+        internal::cancel_singular_pairs(result.quads, split.on_feature, projection);
+    result.cancelling_rotations = cancelled.rotations;
+    result.cancelling_collapses = cancelled.collapses;
+  }
   internal::relax_quads(result.quads, split.on_feature, projection, result.target_edge, options.relaxation_sweeps);
 
   const QuadMeshQuality quality = measure_quad_mesh(result.quads);

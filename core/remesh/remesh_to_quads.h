@@ -37,6 +37,9 @@ struct RemeshOptions {
   // (QuadriFlow's; docs/remesh.md step 5). Off by default: fewer singular vertices, but a larger
   // Hausdorff and mean distance on some meshes (docs/performance.md).
   bool lattice_flow = false;
+  // Singular vertices cancelled on the final quads by edge rotations and diagonal collapses that
+  // lower a valence energy (docs/remesh.md, step 8), before the last relaxation.
+  bool cancel_singular_pairs = true;
 };
 
 struct EdgeLengthStats {
@@ -52,10 +55,12 @@ struct RemeshResult {
   double regular_fraction = 0;
   std::size_t unpaired_triangles = 0;  // each became three quads around a valence-3 vertex
   std::size_t rotated_edges = 0;       // edge rotations that cancelled singular vertices
-  std::size_t sharp_edges = 0;         // input edges kept as features
-  bool field_aligned = false;          // the position field's lattice was used (else the triangle pairing)
-  double hausdorff = 0;                // two-sided, in the mesh's units
-  double mean_distance = 0;            // mean of the two one-sided mean distances
+  // On the final quads (cancel_singular_pairs): rotations and diagonal collapses applied.
+  std::size_t cancelling_rotations = 0, cancelling_collapses = 0;
+  std::size_t sharp_edges = 0;  // input edges kept as features
+  bool field_aligned = false;   // the position field's lattice was used (else the triangle pairing)
+  double hausdorff = 0;         // two-sided, in the mesh's units
+  double mean_distance = 0;     // mean of the two one-sided mean distances
   // Quads turned against the input's normal at the closest point: folds CGAL's isotropic
   // remeshing leaves on coarse, strongly curved inputs, which the relaxation could not undo, and
   // quads on parts thinner than the distance to the input, whose closest point is on the far side.

@@ -1,0 +1,389 @@
+#include "core/remesh/internal/cancel_singular_pairs.h"
+
+#include "core/remesh/internal/relax_quads.h"
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <numbers>
+#include <tuple>
+#include <utility>
+
+namespace auxmesh::internal {
+namespace {
+
+// An edge rotation: the edge a-b between two quads replaced by the diagonal p-q of their hexagon.
+struct Rotation {
+  Vertex a, b, p, q;
+};
+
+class SingularPairCancelling {
+ public:
+  SingularPairCancelling(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjection& surface,
+                         const CancelSingularPairsOptions& options)
+      : m_(m),
+        fixed_(fixed),
+        surface_(surface),
+        options_(options),
+        ideal_(m.number_of_vertices(), 4),
+        valence_(m.number_of_vertices()),
+        border_(m.number_of_vertices()),
+        visited_(m.number_of_vertices(), 0) {
+    // On the boundary, the ideal valence is one more than the border's angle in right angles.
+    for (Vertex v : m_.vertices()) {
+      valence_[v.idx()] = int(m_.degree(v)), border_[v.idx()] = m_.is_border(v);
+      if (!border_[v.idx()]) continue;
+      double angle = 0;
+      for (Halfedge h : CGAL::halfedges_around_target(v, m_)) {
+        if (m_.is_border(h)) continue;
+        const Vector u = m_.point(m_.source(h)) - m_.point(v), w = m_.point(m_.target(m_.next(h))) - m_.point(v);
+        angle += std::acos(std::clamp(u * w / std::sqrt(u.squared_length() * w.squared_length()), -1.0, 1.0));
+      }
+      ideal_[v.idx()] = std::max(2, int(std::lround(angle / (std::numbers::pi / 2))) + 1);
+    }
+  }
+
+  long energy() const {
+    long sum = 0;
+    for (Vertex v : m_.vertices()) sum += energy(v, valence_[v.idx()]);
+    return sum;
+  }
+
+  CancelSingularPairsResult run() {
+    CancelSingularPairsResult result;
+    result.energy_before = energy();
+    // A vertex is searched from again only where a sequence changed the mesh near it since.
+    std::vector<char> pending(m_.number_of_vertices(), 1);
+    for (int round = 0; round < options_.rounds; ++round) {
+      bool changed = false;
+      std::vector<char> next(m_.number_of_vertices(), 0);
+      for (Vertex v : m_.vertices()) {
+        if (m_.is_removed(v) || !pending[v.idx()] || energy(v, valence_[v.idx()]) == 0) continue;
+        std::vector<Rotation> applied;
+        std::vector<Vertex> touched = {v};
+        measure_near(v, options_.depth + 1);
+        if (search(touched, applied, Gain())) {
+          changed = true;
+          result.rotations += applied.size();
+          result.collapses += collapsed_in_search_;
+          collapsed_in_search_ = 0;
+          std::erase_if(touched, [&](Vertex w) { return m_.is_removed(w); });
+          for (Vertex w : rings_around(touched, options_.depth + 1)) next[w.idx()] = 1;
+        }
+      }
+      if (!changed) break;
+      pending = std::move(next);
+    }
+    result.energy_after = energy();
+    return result;
+  }
+
+ private:
+  long energy(Vertex v, int valence) const {
+    const long d = valence - ideal_[v.idx()];
+    return d * d;
+  }
+
+  // What an operation takes away: energy, and singular vertices (a 6 split into two 5s lowers
+  // the energy, 4 -> 1 + 1, but the regular fraction counts singular vertices).
+  struct Gain {
+    long energy = 0, singular = 0;
+    Gain operator+(const Gain& o) const { return {energy + o.energy, singular + o.singular}; }
+    bool is_kept() const { return energy > 0 && singular >= 0; }
+  };
+  // From each vertex's valence before and after (a vertex that goes: after = its ideal).
+  Gain gain_of(std::initializer_list<std::tuple<Vertex, int, int>> changes) const {
+    Gain g;
+    for (const auto& [v, before, after] : changes) {
+      g.energy += energy(v, before) - energy(v, after);
+      g.singular += long(before != ideal_[v.idx()]) - long(after != ideal_[v.idx()]);
+    }
+    return g;
+  }
+  bool inside(Vertex v) const { return !border_[v.idx()]; }
+  int lowest_valence(Vertex v) const { return inside(v) ? 3 : 2; }
+
+  // Depth-first: rotations lowering the energy by `gain` so far; true when a sequence (kept
+  // applied) lowered it, else every rotation tried is undone.
+  bool search(std::vector<Vertex>& touched, std::vector<Rotation>& applied, Gain gain) {
+    // Faces by handle (collapses are tried first, before anything changes), edges by their
+    // vertices (a rotation undone may give them other handles).
+    std::vector<std::pair<Vertex, Vertex>> edges;
+    std::vector<Face> faces;
+    ++visit_;
+    for (Vertex v : touched)
+      for (Halfedge h : CGAL::halfedges_around_target(v, m_)) {
+        if (!m_.is_border(h) && first_visit(face_visit_, m_.face(h).idx())) faces.push_back(m_.face(h));
+        if (!m_.is_border(m_.edge(h)) && first_visit(edge_visit_, m_.edge(h).idx()))
+          edges.emplace_back(m_.source(h), v);
+      }
+    // A collapse after rotations is applied only where the rotations' faces, smoothed, hold: it
+    // cannot be undone. Checked once, when a collapse is otherwise allowed.
+    bool state_checked = applied.empty(), state_valid = applied.empty();
+    std::vector<std::pair<Vertex, Point>> saved;
+    const auto state_holds = [&] {
+      if (!state_checked) state_checked = true, state_valid = smoothed_shapes_hold(touched, saved);
+      return state_valid;
+    };
+    for (Face f : faces)
+      for (Halfedge h : CGAL::halfedges_around_face(m_.halfedge(f), m_))
+        if (collapse_if_it_lowers(h, gain, state_holds)) return true;
+    if (state_checked && state_valid && !applied.empty()) restore(saved);
+    for (const auto& [from, to] : edges) {
+      if (!applied.empty() && ((from == applied.back().p && to == applied.back().q) ||
+                               (from == applied.back().q && to == applied.back().p)))
+        continue;
+      for (int k : {1, 2}) {
+        const Halfedge h = CGAL::halfedge(from, to, m_).first;
+        Rotation r;
+        Gain change;
+        const bool last = int(applied.size()) + 1 >= options_.depth;
+        const auto wanted = [&](const Gain& change) {
+          const Gain after = gain + change;
+          return after.is_kept() || (!last && after.energy >= -options_.max_energy_rise);
+        };
+        if (!rotation(h, k, r, change, wanted)) continue;
+        const Gain after = gain + change;
+        rotate(r.a, r.b, r.p, r.q);
+        applied.push_back(r);
+        const std::size_t size = touched.size();
+        for (Vertex w : {r.a, r.b, r.p, r.q})
+          if (std::find(touched.begin(), touched.end(), w) == touched.end()) touched.push_back(w);
+        std::vector<std::pair<Vertex, Point>> smoothed;
+        if (after.is_kept() && smoothed_shapes_hold(touched, smoothed)) return true;
+        if (!after.is_kept() && search(touched, applied, after)) return true;
+        touched.resize(size);
+        applied.pop_back();
+        rotate(r.p, r.q, r.a, r.b);
+      }
+    }
+    return false;
+  }
+
+  // The rotation of h's edge to the hexagon's diagonal from hexagon[k], and the energy it takes
+  // away; false where it is not allowed by topology (a feature edge, an existing diagonal, a
+  // valence falling too low).
+  // `wanted(gain)` says whether a rotation of that gain is worth the topology checks.
+  template <class Wanted>
+  bool rotation(Halfedge h, int k, Rotation& r, Gain& gain, const Wanted& wanted) const {
+    const Halfedge o = m_.opposite(h);
+    const Vertex a = m_.source(h), b = m_.target(h);
+    if (fixed_[a.idx()] && fixed_[b.idx()]) return false;
+    const std::array<Vertex, 6> hexagon = {b, m_.target(m_.next(h)), m_.target(m_.next(m_.next(h))),
+                                           a, m_.target(m_.next(o)), m_.target(m_.next(m_.next(o)))};
+    const Vertex p = hexagon[k], q = hexagon[k + 3];
+    const int da = valence_[a.idx()], db = valence_[b.idx()], dp = valence_[p.idx()], dq = valence_[q.idx()];
+    if (da - 1 < lowest_valence(a) || db - 1 < lowest_valence(b)) return false;
+    gain = gain_of({{a, da, da - 1}, {b, db, db - 1}, {p, dp, dp + 1}, {q, dq, dq + 1}});
+    if (!wanted(gain)) return false;
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j)
+        if (hexagon[i] == hexagon[j]) return false;
+    if (CGAL::halfedge(p, q, m_).second) return false;
+    r = {a, b, p, q};
+    return true;
+  }
+
+  // A new face's corners against the old faces it replaces: convex, facing the way each of them
+  // and the surface face, its sharpest corner no sharper than theirs or the bound.
+  bool keeps_shape(const std::vector<Point>& corners, const std::vector<Vector>& old_normals,
+                   double old_sharpest) const {
+    const FaceShape s = shape_of_polygon(corners);
+    if (!s.convex || s.sharpest < std::min(options_.min_corner_deg, old_sharpest)) return false;
+    for (const Vector& n : old_normals)
+      if (s.normal * n <= 0) return false;
+    return close_and_facing(corners, s);
+  }
+
+  // The face's centre no farther from the surface than the farthest centre near the search's
+  // start was (cutting a corner of the surface shows there), and the face turned the surface's way.
+  bool close_and_facing(const std::vector<Point>& corners, const FaceShape& shape) const {
+    const Point centre = mean_point(corners);
+    const SurfaceProjection::Hit hit = surface_.closest(centre);
+    return shape.normal * hit.normal > 0 && CGAL::squared_distance(centre, hit.point) <= farthest_before2_;
+  }
+
+  std::vector<Point> corners_of(Face f, Vertex moved = Vertex(), const Point& at = Point()) const {
+    std::vector<Point> corners;
+    for (Vertex v : CGAL::vertices_around_face(m_.halfedge(f), m_)) corners.push_back(v == moved ? at : m_.point(v));
+    return corners;
+  }
+
+  // The vertices near `touched` (not on the boundary or a feature) relaxed a few times towards
+  // their faces' centres on the surface, as the relaxation later does; true when every face
+  // around them and around `touched` is then convex, faces the surface's way at its centre, and
+  // has no corner sharper than the bound (or than the sharpest corner there before the search).
+  // Otherwise the points are put back; `saved` has them for a caller who must put them back later.
+  bool smoothed_shapes_hold(const std::vector<Vertex>& touched, std::vector<std::pair<Vertex, Point>>& saved) {
+    std::vector<Vertex> region = touched;
+    for (Vertex v : touched)
+      for (Vertex w : CGAL::vertices_around_target(m_.halfedge(v), m_))
+        if (std::find(region.begin(), region.end(), w) == region.end()) region.push_back(w);
+    saved.clear();
+    for (Vertex v : region) saved.emplace_back(v, m_.point(v));
+    for (int sweep = 0; sweep < options_.smoothing_sweeps; ++sweep)
+      for (Vertex v : region) {
+        if (fixed_[v.idx()] || border_[v.idx()]) continue;
+        std::vector<Point> centres;
+        for (Face f : CGAL::faces_around_target(m_.halfedge(v), m_)) centres.push_back(mean_point(corners_of(f)));
+        m_.point(v) = surface_.closest(mean_point(centres)).point;
+      }
+    std::vector<Face> faces;
+    for (Vertex v : region)
+      for (Face f : CGAL::faces_around_target(m_.halfedge(v), m_))
+        if (f != Face() && std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
+    const bool hold = std::all_of(faces.begin(), faces.end(), [&](Face f) {
+      const std::vector<Point> corners = corners_of(f);
+      const FaceShape shape = shape_of_polygon(corners);
+      return shape.convex && shape.sharpest >= std::min(options_.min_corner_deg, sharpest_before_) &&
+             close_and_facing(corners, shape);
+    });
+    if (!hold) restore(saved);
+    return hold;
+  }
+
+  void restore(const std::vector<std::pair<Vertex, Point>>& saved) {
+    for (const auto& [v, p] : saved) m_.point(v) = p;
+  }
+
+  // Whether element `index` is met for the first time in this visit (visit_).
+  bool first_visit(std::vector<std::size_t>& visits, std::size_t index) const {
+    if (index >= visits.size()) visits.resize(2 * index + 1, 0);
+    if (visits[index] == visit_) return false;
+    visits[index] = visit_;
+    return true;
+  }
+
+  // The vertices within `rings` edges of `seeds`.
+  std::vector<Vertex> rings_around(std::vector<Vertex> near, int rings) {
+    ++visit_;
+    for (Vertex v : near) visited_[v.idx()] = visit_;
+    for (std::size_t ring = 0, from = 0; int(ring) < rings; ++ring) {
+      const std::size_t to = near.size();
+      for (std::size_t i = from; i < to; ++i)
+        for (Vertex w : CGAL::vertices_around_target(m_.halfedge(near[i]), m_))
+          if (visited_[w.idx()] != visit_) visited_[w.idx()] = visit_, near.push_back(w);
+      from = to;
+    }
+    return near;
+  }
+
+  // The sharpest corner of the faces within `rings` of v, and the squared distance of the
+  // farthest of their centres from the surface.
+  void measure_near(Vertex v, int rings) {
+    const std::vector<Vertex> near = rings_around({v}, rings);
+    sharpest_before_ = 180, farthest_before2_ = 0, longest_before2_ = 0;
+    std::vector<Face> faces;
+    for (Vertex w : near)
+      for (Face f : CGAL::faces_around_target(m_.halfedge(w), m_))
+        if (f != Face() && std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
+    for (Face f : faces) {
+      const std::vector<Point> corners = corners_of(f);
+      sharpest_before_ = std::min(sharpest_before_, shape_of_polygon(corners).sharpest);
+      for (std::size_t i = 0; i < corners.size(); ++i)
+        longest_before2_ =
+            std::max(longest_before2_, CGAL::squared_distance(corners[i], corners[(i + 1) % corners.size()]));
+      const Point centre = mean_point(corners);
+      farthest_before2_ = std::max(farthest_before2_, CGAL::squared_distance(centre, surface_.closest(centre).point));
+    }
+  }
+
+  // Re-splits the hexagon of the two quads around a-b along p-q.
+  void rotate(Vertex a, Vertex b, Vertex p, Vertex q) {
+    const Halfedge joined = CGAL::Euler::join_face(CGAL::halfedge(a, b, m_).first, m_);
+    Halfedge into_p, into_q;
+    for (Halfedge g : CGAL::halfedges_around_face(joined, m_)) {
+      if (m_.target(g) == p) into_p = g;
+      if (m_.target(g) == q) into_q = g;
+    }
+    CGAL::Euler::split_face(into_p, into_q, m_);
+    --valence_[a.idx()], --valence_[b.idx()], ++valence_[p.idx()], ++valence_[q.idx()];
+  }
+
+  // Collapses h's face across its diagonal from target(h) (a) to the opposite corner (c), when
+  // that lowers the energy (with `gain` from rotations before) and keeps the mesh valid and its
+  // faces' shapes: a and c inside, not on features, sharing no neighbour but the face's other two
+  // corners b and d and no other face; b and d keep a valence of 3 (2 on the boundary); and
+  // `ready()`, the state the collapse starts from holds.
+  template <class Ready>
+  bool collapse_if_it_lowers(Halfedge h, Gain gain, const Ready& ready) {
+    const Face f = m_.face(h);
+    const Vertex a = m_.target(h), b = m_.target(m_.next(h)), c = m_.target(m_.next(m_.next(h))), d = m_.source(h);
+    if (!inside(a) || !inside(c) || fixed_[a.idx()] || fixed_[c.idx()]) return false;
+    const int va = valence_[a.idx()], vb = valence_[b.idx()], vc = valence_[c.idx()], vd = valence_[d.idx()];
+    if (vb - 1 < lowest_valence(b) || vd - 1 < lowest_valence(d)) return false;
+    const Gain change = gain_of({{a, va, va + vc - 2}, {c, vc, ideal_[c.idx()]}, {b, vb, vb - 1}, {d, vd, vd - 1}});
+    if (!(gain + change).is_kept()) return false;
+    for (Vertex w : CGAL::vertices_around_target(m_.halfedge(a), m_))
+      if (w != b && w != d && CGAL::halfedge(w, c, m_).second) return false;
+    for (Face g : CGAL::faces_around_target(m_.halfedge(a), m_))
+      if (g != f && g != Face())
+        for (Vertex w : CGAL::vertices_around_face(m_.halfedge(g), m_))
+          if (w == c) return false;
+    if (!ready()) return false;
+    const Point merged = surface_.closest(CGAL::midpoint(m_.point(a), m_.point(c))).point;
+    // The merged vertex's faces, as triangles fanned from it: a and c, which lay on the surface,
+    // must stay as close to them as the farthest face centre nearby (a tip is not cut off).
+    std::vector<Kernel::Triangle_3> fan;
+    for (Vertex v : {a, c})
+      for (Face g : CGAL::faces_around_target(m_.halfedge(v), m_)) {
+        if (g == f) continue;
+        const FaceShape before = shape_of_polygon(corners_of(g));
+        const std::vector<Point> after = corners_of(g, v, merged);
+        if (!keeps_shape(after, {before.normal}, before.sharpest)) return false;
+        for (std::size_t i = 0; i < after.size(); ++i)
+          if (CGAL::squared_distance(after[i], after[(i + 1) % after.size()]) > longest_before2_) return false;
+        for (std::size_t i = 0; i < after.size(); ++i)
+          if (!(after[i] == merged) && !(after[(i + 1) % after.size()] == merged))
+            fan.emplace_back(merged, after[i], after[(i + 1) % after.size()]);
+      }
+    for (Vertex v : {a, c}) {
+      double nearest2 = std::numeric_limits<double>::infinity();
+      for (const Kernel::Triangle_3& t : fan) nearest2 = std::min(nearest2, CGAL::squared_distance(m_.point(v), t));
+      if (nearest2 > farthest_before2_) return false;
+    }
+    // Two triangles across a-c, then the edge collapsed: the triangles go, a-b joins c-b, a-d joins c-d.
+    Halfedge into_a = h, into_c = m_.next(m_.next(h));
+    CGAL::Euler::split_face(into_a, into_c, m_);
+    const Vertex kept = CGAL::Euler::collapse_edge(m_.edge(CGAL::halfedge(a, c, m_).first), m_);
+    m_.point(kept) = merged;
+    valence_[kept.idx()] = va + vc - 2, --valence_[b.idx()], --valence_[d.idx()];
+    ++collapsed_in_search_;
+    return true;
+  }
+
+  Mesh& m_;
+  const std::vector<bool>& fixed_;
+  const SurfaceProjection& surface_;
+  const CancelSingularPairsOptions& options_;
+  std::vector<int> ideal_;    // per vertex index: the valence of no energy
+  std::vector<int> valence_;  // per vertex index, kept through every operation
+  std::vector<char> border_;  // per vertex index: on the boundary (no operation changes that)
+  std::size_t collapsed_in_search_ = 0;
+  std::vector<std::size_t> visited_;                  // per vertex index: the last rings_around that reached it
+  std::vector<std::size_t> face_visit_, edge_visit_;  // per index: the last search node that listed it
+  std::size_t visit_ = 0;
+  double sharpest_before_ = 180, farthest_before2_ = 0,
+         longest_before2_ = 0;  // near the vertex searched from (measure_near)
+};
+
+}  // namespace
+
+CancelSingularPairsResult cancel_singular_pairs(Mesh& m, std::vector<bool>& fixed, const SurfaceProjection& surface,
+                                                const CancelSingularPairsOptions& options) {
+  SingularPairCancelling cancelling(m, fixed, surface, options);
+  const CancelSingularPairsResult result = cancelling.run();
+  auto fixed_map = m.add_property_map<Vertex, bool>("v:cancel_fixed", false).first;
+  for (Vertex v : m.vertices()) fixed_map[v] = fixed[v.idx()];
+  m.collect_garbage();
+  fixed.assign(m.number_of_vertices(), false);
+  for (Vertex v : m.vertices()) fixed[v.idx()] = fixed_map[v];
+  m.remove_property_map(fixed_map);
+  return result;
+}
+
+}  // namespace auxmesh::internal
