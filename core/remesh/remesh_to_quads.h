@@ -38,7 +38,7 @@ struct RemeshOptions {
   // Hausdorff and mean distance on some meshes (docs/performance.md).
   bool lattice_flow = false;
   // Singular vertices cancelled on the final quads by edge rotations and diagonal collapses that
-  // lower a valence energy (docs/remesh.md, step 8), before the last relaxation.
+  // lower a valence energy (docs/remesh.md, step 9), before the relaxation.
   bool cancel_singular_pairs = true;
 };
 

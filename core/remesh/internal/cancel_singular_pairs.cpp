@@ -57,15 +57,16 @@ class SingularPairCancelling {
     CancelSingularPairsResult result;
     result.energy_before = energy();
     // A vertex is searched from again only where a sequence changed the mesh near it since.
-    std::vector<char> pending(m_.number_of_vertices(), 1);
+    std::vector<char> pending(ideal_.size(), 1);  // per vertex index, removed ones too
     for (int round = 0; round < options_.rounds; ++round) {
       bool changed = false;
-      std::vector<char> next(m_.number_of_vertices(), 0);
+      std::vector<char> next(ideal_.size(), 0);
       for (Vertex v : m_.vertices()) {
         if (m_.is_removed(v) || !pending[v.idx()] || energy(v, valence_[v.idx()]) == 0) continue;
         std::vector<Rotation> applied;
         std::vector<Vertex> touched = {v};
         measure_near(v, options_.depth + 1);
+        rotations_left_ = options_.rotations_per_search;
         if (search(touched, applied, Gain())) {
           changed = true;
           result.rotations += applied.size();
@@ -138,7 +139,8 @@ class SingularPairCancelling {
                                (from == applied.back().q && to == applied.back().p)))
         continue;
       for (int k : {1, 2}) {
-        const Halfedge h = CGAL::halfedge(from, to, m_).first;
+        const auto [h, found] = CGAL::halfedge(from, to, m_);
+        if (!found) break;
         Rotation r;
         Gain change;
         const bool last = int(applied.size()) + 1 >= options_.depth;
@@ -148,6 +150,8 @@ class SingularPairCancelling {
         };
         if (!rotation(h, k, r, change, wanted)) continue;
         const Gain after = gain + change;
+        if (rotations_left_ == 0) return false;
+        --rotations_left_;
         rotate(r.a, r.b, r.p, r.q);
         applied.push_back(r);
         const std::size_t size = touched.size();
@@ -313,7 +317,7 @@ class SingularPairCancelling {
   bool collapse_if_it_lowers(Halfedge h, Gain gain, const Ready& ready) {
     const Face f = m_.face(h);
     const Vertex a = m_.target(h), b = m_.target(m_.next(h)), c = m_.target(m_.next(m_.next(h))), d = m_.source(h);
-    if (!inside(a) || !inside(c) || fixed_[a.idx()] || fixed_[c.idx()]) return false;
+    if (!inside(a) || !inside(c) || fixed_[a.idx()] || fixed_[c.idx()] || CGAL::halfedge(a, c, m_).second) return false;
     const int va = valence_[a.idx()], vb = valence_[b.idx()], vc = valence_[c.idx()], vd = valence_[d.idx()];
     if (vb - 1 < lowest_valence(b) || vd - 1 < lowest_valence(d)) return false;
     const Gain change = gain_of({{a, va, va + vc - 2}, {c, vc, ideal_[c.idx()]}, {b, vb, vb - 1}, {d, vd, vd - 1}});
@@ -364,6 +368,7 @@ class SingularPairCancelling {
   std::vector<int> valence_;  // per vertex index, kept through every operation
   std::vector<char> border_;  // per vertex index: on the boundary (no operation changes that)
   std::size_t collapsed_in_search_ = 0;
+  long rotations_left_ = 0;                           // in the search from one vertex
   std::vector<std::size_t> visited_;                  // per vertex index: the last rings_around that reached it
   std::vector<std::size_t> face_visit_, edge_visit_;  // per index: the last search node that listed it
   std::size_t visit_ = 0;

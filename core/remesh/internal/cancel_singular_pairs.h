@@ -3,16 +3,22 @@
 // meshes"): edge rotations (the two quads around an edge re-split the hexagon they make along one
 // of its two other diagonals) and diagonal collapses (a quad's two opposite corners merged into
 // one vertex). A valence 3-5 pair is a dipole no single operation removes; it moves by rotations
-// that leave the valence energy as it was, until it meets another pair it cancels with. So
-// sequences of up to `depth` rotations around a singular vertex are searched, optionally ended by
-// a collapse, and one is applied only when it lowers the energy: the sum over vertices of
-// (valence - ideal)^2, the ideal being 4 inside and, on the boundary, one more than the border's
-// angle in right angles (3 along a straight border, 2 at a square corner).
-// Every operation keeps a valid pure-quad mesh with the same topology: rotations keep the
-// vertices and the number of faces and edges; a collapse removes one face, two edges and one
-// vertex, only where the link condition holds. Neither touches the boundary or feature vertices'
-// positions or feature edges; every new quad is convex, faces the way the quads it replaces
-// faced (the fold check), and its sharpest corner is no sharper than theirs or `min_corner_deg`.
+// that leave the valence energy as it was, until it meets another pair it cancels with. So from
+// each singular vertex, sequences of up to `depth` rotations are searched depth first (the energy
+// may rise by `max_energy_rise` on the way), each state optionally ended by a collapse. A
+// sequence is kept when it lowers the energy, the sum over vertices of (valence - ideal)^2 (the
+// ideal 4 inside and, on the boundary, one more than the border's angle in right angles: 3 along
+// a straight border, 2 at a square corner), without adding a singular vertex.
+// Topology by construction: rotations keep the vertices and the numbers of faces and edges; a
+// collapse removes one face, two edges and one vertex, only where the link condition holds. No
+// operation moves a boundary or feature vertex or removes an edge between two of them. Geometry
+// by check: after a sequence the vertices around it are smoothed a few times on the surface (as
+// the relaxation does), then every face there must be convex, face the surface's way at its
+// centre (the remesher's fold check), have no corner sharper than `min_corner_deg` or than the
+// sharpest nearby before, and lie no farther from the surface than the farthest face nearby
+// before; a collapse must also leave no edge longer than the longest nearby and its two merged
+// vertices that close to the new faces. Otherwise the sequence is undone. Deterministic: vertices
+// and candidates are visited in index and mesh order.
 #pragma once
 
 #include "core/mesh/mesh_types.h"
@@ -28,7 +34,10 @@ struct CancelSingularPairsOptions {
   int rounds = 8;              // passes over the singular vertices, until one changes nothing
   double min_corner_deg = 30;  // a new quad's sharpest corner: at least this, or its old quads'
   int max_energy_rise = 2;     // how far a sequence's energy may rise before it falls (one 3-5 pair)
-  int smoothing_sweeps = 4;    // of the vertices around an applied sequence, before its faces are checked
+  // Rotations tried from one vertex, at most: around vertices of high valence (coarse cells,
+  // needles at features) the sequences grow exponentially (the skull at the 12.8 mm cell: 76 s).
+  long rotations_per_search = 2000;
+  int smoothing_sweeps = 4;  // of the vertices around an applied sequence, before its faces are checked
 };
 
 struct CancelSingularPairsResult {

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -219,6 +220,40 @@ TEST_P(RemeshGenerated, keeps_its_topology_with_the_lattice_flow) {
   EXPECT_GT(r.regular_fraction, 0.75) << s.name;
 }
 
+// The singularity cancellation (on by default) against the same remesh without it: every
+// invariant holds either way, no more singular vertices with it, no vertex off the border moved
+// onto it or the border's vertices moved. `cell` 0: the one the remesh chose.
+void expect_cancelling_helps(const Mesh& input, RemeshOptions options, double cell, const std::string& name,
+                             bool real_mesh) {
+  const RemeshResult with = remesh_to_quads(input, options);
+  options.cancel_singular_pairs = false;
+  const RemeshResult without = remesh_to_quads(input, options);
+  expect_valid_remesh(input, with, cell > 0 ? cell : with.cell, name, real_mesh);
+  EXPECT_EQ(without.cancelling_rotations + without.cancelling_collapses, 0u);
+  EXPECT_LE(with.irregular_vertices, without.irregular_vertices) << name;
+  EXPECT_GE(with.regular_fraction, without.regular_fraction) << name;
+  std::cout << name << ": irregular " << without.irregular_vertices << " -> " << with.irregular_vertices
+            << " (rotations " << with.cancelling_rotations << ", collapses " << with.cancelling_collapses
+            << "), Hausdorff " << without.hausdorff << " -> " << with.hausdorff << "\n";
+  std::vector<Point> border_with, border_without;
+  for (Vertex v : with.quads.vertices())
+    if (with.quads.is_border(v)) border_with.push_back(with.quads.point(v));
+  for (Vertex v : without.quads.vertices())
+    if (without.quads.is_border(v)) border_without.push_back(without.quads.point(v));
+  std::sort(border_with.begin(), border_with.end());
+  std::sort(border_without.begin(), border_without.end());
+  EXPECT_EQ(border_with, border_without) << name << ": the border's vertices moved";
+}
+
+TEST_P(RemeshGenerated, cancelling_singular_pairs_keeps_every_invariant_and_lowers_the_irregular_count) {
+  const Surface s = generated_surfaces()[GetParam()];
+  const Mesh input = checked(s.soup);
+  expect_cancelling_helps(input, with_cell(s.cell), s.cell, s.name, false);
+  RemeshOptions pairing = with_cell(s.cell);
+  pairing.method = RemeshMethod::triangle_pairing;
+  expect_cancelling_helps(input, pairing, s.cell, s.name + " (pairing)", false);
+}
+
 INSTANTIATE_TEST_SUITE_P(Surfaces, RemeshGenerated, ::testing::Range(0, int(generated_surfaces().size())));
 
 // The 10^6-triangle torus of issue 10 in small (30,000 triangles to 3,000 quads): mending every
@@ -394,6 +429,17 @@ TEST_P(RemeshSharedMesh, keeps_its_topology_with_the_lattice_flow) {
   options.lattice_flow = true;
   const RemeshResult r = remesh_to_quads(input, options);
   expect_valid_remesh(input, r, r.cell, GetParam(), true);
+}
+
+TEST_P(RemeshSharedMesh, cancelling_singular_pairs_keeps_every_invariant_and_lowers_the_irregular_count) {
+  AUXMESH_SHARED_FILE_OR_SKIP(file, GetParam());
+  const Mesh input = checked(read_polygon_soup(file));
+  for (RemeshMethod method : {RemeshMethod::position_field, RemeshMethod::triangle_pairing}) {
+    RemeshOptions options = with_quads(1500);
+    options.method = method;
+    expect_cancelling_helps(input, options, 0,
+                            GetParam() + (method == RemeshMethod::position_field ? " (field)" : " (pairing)"), true);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RemeshSharedMesh,
