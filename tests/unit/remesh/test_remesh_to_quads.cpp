@@ -220,11 +220,12 @@ TEST_P(RemeshGenerated, keeps_its_topology_with_the_lattice_flow) {
   EXPECT_GT(r.regular_fraction, 0.75) << s.name;
 }
 
-// The singularity cancellation (on by default) against the same remesh without it: every
+// The singularity cancellation (RemeshOptions::cancel_singular_pairs) against the same remesh without it: every
 // invariant holds either way, no more singular vertices with it, no vertex off the border moved
 // onto it or the border's vertices moved. `cell` 0: the one the remesh chose.
 void expect_cancelling_helps(const Mesh& input, RemeshOptions options, double cell, const std::string& name,
                              bool real_mesh) {
+  options.cancel_singular_pairs = true;
   const RemeshResult with = remesh_to_quads(input, options);
   options.cancel_singular_pairs = false;
   const RemeshResult without = remesh_to_quads(input, options);
