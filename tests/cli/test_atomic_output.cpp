@@ -174,11 +174,13 @@ TEST(Determinism, lattice_gives_the_same_bytes_and_report_for_the_same_seed) {
   ScratchFolder folder;
   for (const char* name : {"goblet.obj", "torus.obj", "vase.obj"}) {
     SCOPED_TRACE(name);
+    // The vase's faces are all narrow at 100 mm: its corner moves would cost minutes under the sanitizers.
+    const std::string options = std::string(" --seed 3") + (std::string(name) == "vase.obj" ? " --keep-corners" : "");
     for (const char* extension : {".stl", ".ply", ".3mf"}) {
       const auto a = folder.file(std::string("a") + extension), b = folder.file(std::string("b") + extension);
       const auto report_a = folder.file("a.json"), report_b = folder.file("b.json");
-      ASSERT_EQ(run_lattice(model_file(name), a, " --seed 3 --report " + shell_quoted(report_a)).exit_code, 0);
-      ASSERT_EQ(run_lattice(model_file(name), b, " --seed 3 --report " + shell_quoted(report_b)).exit_code, 0);
+      ASSERT_EQ(run_lattice(model_file(name), a, options + " --report " + shell_quoted(report_a)).exit_code, 0);
+      ASSERT_EQ(run_lattice(model_file(name), b, options + " --report " + shell_quoted(report_b)).exit_code, 0);
       EXPECT_EQ(report_without_time(report_a), report_without_time(report_b));
       if (std::string(extension) != ".3mf") {
         EXPECT_TRUE(file_bytes(a) == file_bytes(b)) << extension;

@@ -220,10 +220,11 @@ TEST(CliLattice, goblet_keeps_the_pairing_counts_sizes_and_one_part) {
 TEST(CliLattice, thick_struts_on_a_fine_mesh_name_their_repair) {
   ScratchFolder folder;
   const auto out = folder.file("vase.stl");
-  // At 60 mm the vase's bow tie waists are far narrower than 2 mm struts.
+  // At 60 mm the vase's bow tie waists are far narrower than 2 mm struts (no corner can open them:
+  // --keep-corners spares the search, minutes under the sanitizers).
   const auto report_file = folder.file("vase.json");
   const auto result = run_auxmesh("lattice " + shell_quoted(model_file("vase.obj")) + " -o " + shell_quoted(out) +
-                                  " --size 60 --strut-width 2 --report " + shell_quoted(report_file));
+                                  " --size 60 --strut-width 2 --keep-corners --report " + shell_quoted(report_file));
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const nlohmann::json report = nlohmann::json::parse(file_bytes(report_file));
   expect_report_agrees(report, expect_printable_file(out));
