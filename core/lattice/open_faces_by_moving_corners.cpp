@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace auxmesh {
@@ -77,12 +78,31 @@ class CornerOpener {
 
   // The largest inset (up to `target`) at which f's hole opens, to within 2^-7 of it.
   double largest_inset(Face f, double target) const {
-    if (internal::face_hole_opens(mesh_, f, target)) return target;
+    return inset_above(f, target, -1, [] { return true; }).value_or(0);
+  }
+
+  // largest_inset(f, target) when it is above `floor` and `wanted()` holds, else nullopt; wanted
+  // is asked once the inset is known to be above floor. The bisection's result never exceeds its
+  // upper end, so it stops as soon as that end is at most floor, or once wanted() says no: the
+  // same moves as a full bisection before the comparison, with fewer checks of the face.
+  template <class Wanted>
+  std::optional<double> inset_above(Face f, double target, double floor, Wanted wanted) const {
+    if (floor >= target) return std::nullopt;
+    const std::optional<internal::Frame> face = internal::face_hole_frame(mesh_, f);
+    if (!face) return floor < 0 && wanted() ? std::optional<double>(0) : std::nullopt;  // opens at no inset
+    if (internal::face_hole_opens(mesh_, *face, target)) return wanted() ? std::optional<double>(target) : std::nullopt;
     double lo = 0, hi = target;
+    bool asked = false;
     for (int i = 0; i < inset_bisections; ++i) {
+      if (hi <= floor) return std::nullopt;
+      if (!asked && lo > floor) {
+        if (!wanted()) return std::nullopt;
+        asked = true;
+      }
       const double mid = (lo + hi) / 2;
-      (internal::face_hole_opens(mesh_, f, mid) ? lo : hi) = mid;
+      (internal::face_hole_opens(mesh_, *face, mid) ? lo : hi) = mid;
     }
+    if (!(lo > floor) || (!asked && !wanted())) return std::nullopt;
     return lo;
   }
 
@@ -184,12 +204,22 @@ class CornerOpener {
       for (Vertex u : corners) {
         const double t0 = fraction_[u];
         const Point p0 = mesh_.point(u);  // restored as it was (at_fraction may round it differently)
-        const Region region = region_of(u);
+        std::optional<Region> region;     // measured with u where it is, once a move needs it
         for (double goal : {0.0, options_.max_fraction})
           for (double step : options_.steps) {
-            place(u, t0 + step * (goal - t0));
-            const double inset = largest_inset(f, target);
-            if (inset > best && keeps(region, f)) best = inset, best_fraction = fraction_[u], best_corner = u;
+            const double t = t0 + step * (goal - t0);
+            place(u, t);
+            const auto region_kept = [&] {
+              if (!region) {
+                mesh_.point(u) = p0;
+                fraction_[u] = t0;
+                region = region_of(u);
+                place(u, t);
+              }
+              return keeps(*region, f);
+            };
+            if (const std::optional<double> inset = inset_above(f, target, best, region_kept))
+              best = *inset, best_fraction = fraction_[u], best_corner = u;
             mesh_.point(u) = p0;
             fraction_[u] = t0;
           }

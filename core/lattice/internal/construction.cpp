@@ -133,7 +133,12 @@ bool edges_conflict(const std::vector<Point2>& points, std::array<std::size_t, 2
         const Point2 &shared = points[s[i]], &a = points[s[1 - i]], &b = points[t[1 - j]];
         return CGAL::orientation(shared, a, b) == CGAL::COLLINEAR && (a - shared) * (b - shared) > 0;
       }
-  return CGAL::do_intersect(Segment2(points[s[0]], points[s[1]]), Segment2(points[t[0]], points[t[1]]));
+  // Disjoint bounding boxes (exact comparisons of the coordinates): no common point.
+  const Point2 &s0 = points[s[0]], &s1 = points[s[1]], &t0 = points[t[0]], &t1 = points[t[1]];
+  if (std::max(s0.x(), s1.x()) < std::min(t0.x(), t1.x()) || std::max(t0.x(), t1.x()) < std::min(s0.x(), s1.x()) ||
+      std::max(s0.y(), s1.y()) < std::min(t0.y(), t1.y()) || std::max(t0.y(), t1.y()) < std::min(s0.y(), s1.y()))
+    return false;
+  return CGAL::do_intersect(Segment2(s0, s1), Segment2(t0, t1));
 }
 
 // The band triangles tile the annulus between the face and its hole iff they all turn left and
@@ -392,7 +397,7 @@ InsetCheck check_face_inset(const Mesh& mesh, const Frame& frame, std::size_t r,
   return {band_is_embedded(face), std::move(face.diagonal_from_outer)};
 }
 
-bool face_hole_opens(const Mesh& mesh, Face f, double inset) {
+std::optional<Frame> face_hole_frame(const Mesh& mesh, Face f) {
   Frame frame;
   frame.faces = 1;
   Ring& ring = frame.rings.emplace_back();
@@ -405,10 +410,19 @@ bool face_hole_opens(const Mesh& mesh, Face f, double inset) {
   std::vector<Point> points;
   for (Halfedge h : ring.halfedges) points.push_back(mesh.point(mesh.source(h)));
   std::vector<std::array<std::size_t, 3>> triangles;
-  if (!(newell.squared_length() > 0) || !polygon_is_flat(points, newell, triangles)) return false;
+  if (!(newell.squared_length() > 0) || !polygon_is_flat(points, newell, triangles)) return std::nullopt;
   frame.face_normal.push_back(unit(newell));
   frame.face_is_flat.push_back(true);
-  return band_is_embedded(face_inset_2d(mesh, frame, 0, inset));
+  return frame;
+}
+
+bool face_hole_opens(const Mesh& mesh, const Frame& face_frame, double inset) {
+  return band_is_embedded(face_inset_2d(mesh, face_frame, 0, inset));
+}
+
+bool face_hole_opens(const Mesh& mesh, Face f, double inset) {
+  const std::optional<Frame> frame = face_hole_frame(mesh, f);
+  return frame && face_hole_opens(mesh, *frame, inset);
 }
 
 Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& parameters, double strut_width,

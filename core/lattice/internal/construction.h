@@ -73,6 +73,11 @@ InsetCheck check_face_inset(const Mesh& polygons, const Frame& frame, std::size_
 // without a frame of the whole mesh (for faces whose corners move). False for a degenerate face.
 bool face_hole_opens(const Mesh& polygons, Face f, double inset);
 
+// The one-face frame face_hole_opens tests f in, nullopt when f is degenerate or not flat (its
+// hole opens at no inset): built once for tests of one face at several insets.
+std::optional<Frame> face_hole_frame(const Mesh& polygons, Face f);
+bool face_hole_opens(const Mesh& polygons, const Frame& face_frame, double inset);
+
 struct Construction {
   Mesh solid;
   std::vector<TriangleOwner> owner;  // by face index of solid
