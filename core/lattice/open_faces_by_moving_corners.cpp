@@ -88,9 +88,9 @@ class CornerOpener {
   template <class Wanted>
   std::optional<double> inset_above(Face f, double target, double floor, Wanted wanted) const {
     if (floor >= target) return std::nullopt;
-    const std::optional<internal::Frame> face = internal::face_hole_frame(mesh_, f);
+    const std::optional<internal::FaceHole> face = internal::face_hole(mesh_, f);
     if (!face) return floor < 0 && wanted() ? std::optional<double>(0) : std::nullopt;  // opens at no inset
-    if (internal::face_hole_opens(mesh_, *face, target)) return wanted() ? std::optional<double>(target) : std::nullopt;
+    if (internal::face_hole_opens(*face, target)) return wanted() ? std::optional<double>(target) : std::nullopt;
     double lo = 0, hi = target;
     bool asked = false;
     for (int i = 0; i < inset_bisections; ++i) {
@@ -100,7 +100,7 @@ class CornerOpener {
         asked = true;
       }
       const double mid = (lo + hi) / 2;
-      (internal::face_hole_opens(mesh_, *face, mid) ? lo : hi) = mid;
+      (internal::face_hole_opens(*face, mid) ? lo : hi) = mid;
     }
     if (!(lo > floor) || (!asked && !wanted())) return std::nullopt;
     return lo;

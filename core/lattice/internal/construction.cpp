@@ -45,20 +45,30 @@ struct PlaneFrame {
 // The point at distance `inset` from both edges of the corner (prev, cur, next), on the left
 // of prev -> cur -> next seen from n, as a displacement of cur in the plane normal to n.
 // Reflex corners work the same way (angle > pi); spikes are capped at max_inset_stretch.
-Vector inset_offset(const Point& prev, const Point& cur, const Point& next, const Vector& n, double inset) {
+FaceHole::Direction inset_direction(const Point& prev, const Point& cur, const Point& next, const Vector& n) {
   const PlaneFrame plane(cur, n);
   const Point2 a2 = plane.project(prev), c2 = plane.project(next);
   const double a_len = std::hypot(a2.x(), a2.y()), c_len = std::hypot(c2.x(), c2.y());
-  if (a_len == 0 || c_len == 0) return {0, 0, 0};
+  if (a_len == 0 || c_len == 0) return {};
   const double ax = a2.x() / a_len, ay = a2.y() / a_len, cx = c2.x() / c_len, cy = c2.y() / c_len;
   // Interior angle: counter-clockwise from the next edge to the previous one, in (0, 2 pi].
   double angle = std::atan2(cx * ay - cy * ax, cx * ax + cy * ay);
   if (angle <= 0) angle += 2 * std::numbers::pi;
   const double half = angle / 2;
-  const double distance = inset / std::max(std::sin(half), 1.0 / max_inset_stretch);
-  const double bx = cx * std::cos(half) - cy * std::sin(half);
-  const double by = cx * std::sin(half) + cy * std::cos(half);
-  return plane.u * (bx * distance) + plane.w * (by * distance);
+  FaceHole::Direction direction;
+  direction.moves = true;
+  direction.u = plane.u;
+  direction.w = plane.w;
+  direction.divisor = std::max(std::sin(half), 1.0 / max_inset_stretch);
+  direction.bx = cx * std::cos(half) - cy * std::sin(half);
+  direction.by = cx * std::sin(half) + cy * std::cos(half);
+  return direction;
+}
+
+Vector offset_at(const FaceHole::Direction& direction, double inset) {
+  if (!direction.moves) return {0, 0, 0};
+  const double distance = inset / direction.divisor;
+  return direction.u * (direction.bx * distance) + direction.w * (direction.by * distance);
 }
 
 Point corner_point(const Mesh& mesh, Halfedge h) { return mesh.point(mesh.source(h)); }
@@ -73,7 +83,27 @@ Vector ring_corner_offset(const Mesh& mesh, const Frame& frame, std::size_t r, s
   const Point& next = mesh.point(mesh.target(h));
   // Faces: their (Newell) plane; border loops are not planar: the vertex's tangent plane.
   const Vector& n = ring.is_border ? frame.vertex_normal[mesh.source(h)] : frame.face_normal[r];
-  return inset_offset(prev, cur, next, n, inset);
+  return offset_at(inset_direction(prev, cur, next, n), inset);
+}
+
+// Face ring r as face_inset_2d needs it at any inset.
+FaceHole face_hole_of_ring(const Mesh& mesh, const Frame& frame, std::size_t r) {
+  const Ring& ring = frame.rings[r];
+  const std::size_t k = ring.halfedges.size();
+  const PlaneFrame plane(corner_point(mesh, ring.halfedges[0]), frame.face_normal[r]);
+  FaceHole hole;
+  hole.origin = plane.origin;
+  hole.u = plane.u;
+  hole.w = plane.w;
+  hole.corners.reserve(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const Halfedge h = ring.halfedges[i];
+    const Point p = corner_point(mesh, h);
+    const Point& prev = corner_point(mesh, ring.halfedges[(i + k - 1) % k]);
+    hole.corners.push_back(
+        {p, plane.project(p), inset_direction(prev, p, mesh.point(mesh.target(h)), frame.face_normal[r])});
+  }
+  return hole;
 }
 
 // The 2D picture of a face ring: outer corners P, inset corners Q and the band's split.
@@ -87,15 +117,16 @@ bool left_turn(const Point2& a, const Point2& b, const Point2& c) {
   return CGAL::orientation(a, b, c) == CGAL::LEFT_TURN;
 }
 
-FaceInset2D face_inset_2d(const Mesh& mesh, const Frame& frame, std::size_t r, double inset) {
-  const Ring& ring = frame.rings[r];
-  const std::size_t k = ring.halfedges.size();
-  const PlaneFrame plane(corner_point(mesh, ring.halfedges[0]), frame.face_normal[r]);
+FaceInset2D face_inset_2d(const FaceHole& hole, double inset) {
+  const std::size_t k = hole.corners.size();
+  const auto project = [&](const Point& p) { return Point2((p - hole.origin) * hole.u, (p - hole.origin) * hole.w); };
   FaceInset2D face;
-  for (std::size_t i = 0; i < k; ++i) {
-    const Point p = corner_point(mesh, ring.halfedges[i]);
-    face.outer.push_back(plane.project(p));
-    face.inner.push_back(plane.project(p + ring_corner_offset(mesh, frame, r, i, inset)));
+  face.outer.reserve(k);
+  face.inner.reserve(k);
+  face.diagonal_from_outer.reserve(k);
+  for (const FaceHole::Corner& corner : hole.corners) {
+    face.outer.push_back(corner.projected);
+    face.inner.push_back(project(corner.point + offset_at(corner.direction, inset)));
   }
   // Band quad (P_i, P_i+1, Q_i+1, Q_i): take the diagonal whose two triangles turn left,
   // the shorter one when both do.
@@ -109,6 +140,10 @@ FaceInset2D face_inset_2d(const Mesh& mesh, const Frame& frame, std::size_t r, d
     face.diagonal_from_outer.push_back(from_outer_ok && (outer_shorter || !from_inner_ok));
   }
   return face;
+}
+
+FaceInset2D face_inset_2d(const Mesh& mesh, const Frame& frame, std::size_t r, double inset) {
+  return face_inset_2d(face_hole_of_ring(mesh, frame, r), inset);
 }
 
 // A triangle with a corner within sliver_deg of 180 degrees (2D).
@@ -397,7 +432,7 @@ InsetCheck check_face_inset(const Mesh& mesh, const Frame& frame, std::size_t r,
   return {band_is_embedded(face), std::move(face.diagonal_from_outer)};
 }
 
-std::optional<Frame> face_hole_frame(const Mesh& mesh, Face f) {
+std::optional<FaceHole> face_hole(const Mesh& mesh, Face f) {
   Frame frame;
   frame.faces = 1;
   Ring& ring = frame.rings.emplace_back();
@@ -413,16 +448,14 @@ std::optional<Frame> face_hole_frame(const Mesh& mesh, Face f) {
   if (!(newell.squared_length() > 0) || !polygon_is_flat(points, newell, triangles)) return std::nullopt;
   frame.face_normal.push_back(unit(newell));
   frame.face_is_flat.push_back(true);
-  return frame;
+  return face_hole_of_ring(mesh, frame, 0);
 }
 
-bool face_hole_opens(const Mesh& mesh, const Frame& face_frame, double inset) {
-  return band_is_embedded(face_inset_2d(mesh, face_frame, 0, inset));
-}
+bool face_hole_opens(const FaceHole& hole, double inset) { return band_is_embedded(face_inset_2d(hole, inset)); }
 
 bool face_hole_opens(const Mesh& mesh, Face f, double inset) {
-  const std::optional<Frame> frame = face_hole_frame(mesh, f);
-  return frame && face_hole_opens(mesh, *frame, inset);
+  const std::optional<FaceHole> hole = face_hole(mesh, f);
+  return hole && face_hole_opens(*hole, inset);
 }
 
 Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& parameters, double strut_width,

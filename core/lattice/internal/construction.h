@@ -73,10 +73,27 @@ InsetCheck check_face_inset(const Mesh& polygons, const Frame& frame, std::size_
 // without a frame of the whole mesh (for faces whose corners move). False for a degenerate face.
 bool face_hole_opens(const Mesh& polygons, Face f, double inset);
 
-// The one-face frame face_hole_opens tests f in, nullopt when f is degenerate or not flat (its
-// hole opens at no inset): built once for tests of one face at several insets.
-std::optional<Frame> face_hole_frame(const Mesh& polygons, Face f);
-bool face_hole_opens(const Mesh& polygons, const Frame& face_frame, double inset);
+// A flat face as face_hole_opens tests it at any inset (what does not depend on the inset): for
+// tests of one face at several insets.
+struct FaceHole {
+  struct Direction {  // a corner's inset displacement is inset / divisor along (bx, by) in (u, w)
+    Vector u, w;
+    double bx = 0, by = 0, divisor = 1;
+    bool moves = false;  // false at a corner with an edge of zero length: it stays
+  };
+  struct Corner {
+    Point point;
+    Kernel::Point_2 projected;  // in the face plane's frame
+    Direction direction;
+  };
+  Point origin;  // the face plane's frame: its first corner, two unit vectors
+  Vector u, w;
+  std::vector<Corner> corners;
+};
+
+// f as it is now, nullopt when it is degenerate or not flat (its hole opens at no inset).
+std::optional<FaceHole> face_hole(const Mesh& polygons, Face f);
+bool face_hole_opens(const FaceHole& hole, double inset);
 
 struct Construction {
   Mesh solid;
