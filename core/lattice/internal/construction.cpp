@@ -160,20 +160,24 @@ bool sliver(const Point2& a, const Point2& b, const Point2& c) {
   return false;
 }
 
+// An edge of the band's triangulation with its bounding box.
+struct BandEdge {
+  std::array<std::size_t, 2> ends;
+  double min_x, max_x, min_y, max_y;
+};
+
 // Two edges of the band's triangulation meet only in a shared endpoint and do not overlap.
-bool edges_conflict(const std::vector<Point2>& points, std::array<std::size_t, 2> s, std::array<std::size_t, 2> t) {
+bool edges_conflict(const std::vector<Point2>& points, const BandEdge& s, const BandEdge& t) {
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j)
-      if (s[i] == t[j]) {
-        const Point2 &shared = points[s[i]], &a = points[s[1 - i]], &b = points[t[1 - j]];
+      if (s.ends[i] == t.ends[j]) {
+        const Point2 &shared = points[s.ends[i]], &a = points[s.ends[1 - i]], &b = points[t.ends[1 - j]];
         return CGAL::orientation(shared, a, b) == CGAL::COLLINEAR && (a - shared) * (b - shared) > 0;
       }
   // Disjoint bounding boxes (exact comparisons of the coordinates): no common point.
-  const Point2 &s0 = points[s[0]], &s1 = points[s[1]], &t0 = points[t[0]], &t1 = points[t[1]];
-  if (std::max(s0.x(), s1.x()) < std::min(t0.x(), t1.x()) || std::max(t0.x(), t1.x()) < std::min(s0.x(), s1.x()) ||
-      std::max(s0.y(), s1.y()) < std::min(t0.y(), t1.y()) || std::max(t0.y(), t1.y()) < std::min(s0.y(), s1.y()))
-    return false;
-  return CGAL::do_intersect(Segment2(s0, s1), Segment2(t0, t1));
+  if (s.max_x < t.min_x || t.max_x < s.min_x || s.max_y < t.min_y || t.max_y < s.min_y) return false;
+  return CGAL::do_intersect(Segment2(points[s.ends[0]], points[s.ends[1]]),
+                            Segment2(points[t.ends[0]], points[t.ends[1]]));
 }
 
 // The band triangles tile the annulus between the face and its hole iff they all turn left and
@@ -181,16 +185,26 @@ bool edges_conflict(const std::vector<Point2>& points, std::array<std::size_t, 2
 bool band_is_embedded(const FaceInset2D& face) {
   if (!face.triangles_positive) return false;
   const std::size_t k = face.outer.size();
-  std::vector<Point2> points = face.outer;
+  std::vector<Point2> points;
+  points.reserve(2 * k);
+  points.insert(points.end(), face.outer.begin(), face.outer.end());
   points.insert(points.end(), face.inner.begin(), face.inner.end());
-  std::vector<std::array<std::size_t, 2>> edges;
+  std::vector<BandEdge> edges;
+  edges.reserve(4 * k);
+  const auto add = [&](std::size_t a, std::size_t b) {
+    const Point2 &p = points[a], &q = points[b];
+    edges.push_back(
+        {{a, b}, std::min(p.x(), q.x()), std::max(p.x(), q.x()), std::min(p.y(), q.y()), std::max(p.y(), q.y())});
+  };
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t j = (i + 1) % k;
-    edges.push_back({i, j});
-    edges.push_back({k + i, k + j});
-    edges.push_back({i, k + i});
-    edges.push_back(face.diagonal_from_outer[i] ? std::array<std::size_t, 2>{i, k + j}
-                                                : std::array<std::size_t, 2>{j, k + i});
+    add(i, j);
+    add(k + i, k + j);
+    add(i, k + i);
+    if (face.diagonal_from_outer[i])
+      add(i, k + j);
+    else
+      add(j, k + i);
   }
   for (std::size_t a = 0; a < edges.size(); ++a)
     for (std::size_t b = a + 1; b < edges.size(); ++b)
