@@ -206,8 +206,11 @@ bool band_is_embedded(const FaceInset2D& face) {
     else
       add(j, k + i);
   }
+  // Sweep along x: two edges can only conflict when their x ranges overlap (a shared endpoint or
+  // a crossing is a common point), so each edge meets only those that start before it ends.
+  std::sort(edges.begin(), edges.end(), [](const BandEdge& s, const BandEdge& t) { return s.min_x < t.min_x; });
   for (std::size_t a = 0; a < edges.size(); ++a)
-    for (std::size_t b = a + 1; b < edges.size(); ++b)
+    for (std::size_t b = a + 1; b < edges.size() && edges[b].min_x <= edges[a].max_x; ++b)
       if (edges_conflict(points, edges[a], edges[b])) return false;
   return true;
 }
