@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -172,6 +173,34 @@ TEST(OpenFacesByMovingCorners, invariants_kept_on_random_meshes) {
     opened += o.opening.opened_faces;
   }
   EXPECT_GT(opened, 0u);
+}
+
+// The one-face test the moves measure with (what does not depend on the inset computed once, for
+// a bisection) says what the lattice's check on the whole mesh's frame says, at every inset,
+// before and after the moves.
+TEST(OpenFacesByMovingCorners, face_hole_agrees_with_the_lattice_check) {
+  std::size_t opening = 0, not_opening = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Mesh quads = random_quads_at_default_cell(seed);
+    const Opened o = open_corners(quads, 0.8);
+    for (const Mesh* mesh : {&o.before, &o.after}) {
+      const internal::Frame frame = internal::make_frame(*mesh);
+      for (Face f : mesh->faces()) {
+        const std::optional<internal::FaceHole> hole = internal::face_hole(*mesh, f);
+        if (!hole) continue;
+        EXPECT_TRUE(frame.face_is_flat[f.idx()]);
+        for (int i = 1; i <= 20; ++i) {
+          const double inset = 0.05 * i;
+          const bool fits = internal::check_face_inset(*mesh, frame, f.idx(), inset).fits;
+          EXPECT_EQ(internal::face_hole_opens(*hole, inset), fits) << "seed " << seed << " face " << f.idx();
+          EXPECT_EQ(internal::face_hole_opens(*mesh, f, inset), fits);
+          ++(fits ? opening : not_opening);
+        }
+      }
+    }
+  }
+  EXPECT_GT(opening, 0u);
+  EXPECT_GT(not_opening, 0u);
 }
 
 class OpenFacesOnSharedMesh : public ::testing::TestWithParam<std::string> {};
