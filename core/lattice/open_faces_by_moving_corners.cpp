@@ -39,10 +39,11 @@ class CornerOpener {
     for (Face f : mesh_.faces()) {
       if (!frame.face_is_flat[f.idx()]) continue;  // curved: the lattice closes it whatever its corners
       target[f.idx()] = inset_ + lean(frame, f);
-      opens_[f.idx()] = internal::face_hole_opens(mesh_, f, inset_);
+      const std::optional<internal::FaceHole> hole = internal::face_hole(mesh_, f);
+      opens_[f.idx()] = hole && internal::face_hole_opens(*hole, inset_);
       if (!opens_[f.idx()])
         narrow.push_back(f);
-      else if (options_.open_leaning_faces && !internal::face_hole_opens(mesh_, f, target[f.idx()]))
+      else if (options_.open_leaning_faces && !internal::face_hole_opens(*hole, target[f.idx()]))
         leaning.push_back(f);
     }
     result.narrow_faces = narrow.size();
@@ -51,13 +52,10 @@ class CornerOpener {
     std::vector<Point> start(mesh_.points().begin(), mesh_.points().end());
     for (Face f : narrow) open_face(f, target[f.idx()]);
     for (Face f : leaning) open_face(f, target[f.idx()]);
-    // As the lattice will judge them: flat (moves may bend a face) and open at the strut's inset.
-    const internal::Frame moved = internal::make_frame(mesh_);
-    for (Face f : narrow)
-      result.opened_faces += moved.face_is_flat[f.idx()] && internal::face_hole_opens(mesh_, f, inset_) ? 1 : 0;
-    for (Face f : leaning)
-      result.straightened_faces +=
-          moved.face_is_flat[f.idx()] && internal::face_hole_opens(mesh_, f, target[f.idx()]) ? 1 : 0;
+    // As the lattice will judge them: flat (moves may bend a face; face_hole_opens is false for a
+    // face that is not) and open at the strut's inset.
+    for (Face f : narrow) result.opened_faces += internal::face_hole_opens(mesh_, f, inset_) ? 1 : 0;
+    for (Face f : leaning) result.straightened_faces += internal::face_hole_opens(mesh_, f, target[f.idx()]) ? 1 : 0;
     for (Vertex v : mesh_.vertices()) result.moved_corners += mesh_.point(v) != start[v.idx()] ? 1 : 0;
     return result;
   }

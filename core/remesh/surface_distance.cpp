@@ -63,11 +63,7 @@ SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const internal::S
   const auto [ab, mean_ab] = one_sided(ta, surface_b, spacing);
   const auto [ba, mean_ba] = one_sided(b, internal::SurfaceProjection(ta), spacing);
   SurfaceDistance d{std::max(ab, ba), 0.5 * (mean_ab + mean_ba), 0};
-  for (Face f : a.faces()) {
-    std::vector<Point> corners;
-    for (Vertex v : CGAL::vertices_around_face(a.halfedge(f), a)) corners.push_back(a.point(v));
-    d.faces_against += internal::faces_against(corners, surface_b) ? 1 : 0;
-  }
+  for (Face f : a.faces()) d.faces_against += internal::faces_against(internal::corners_of(a, f), surface_b) ? 1 : 0;
   return d;
 }
 

@@ -342,6 +342,26 @@ bool polygon_is_flat(const std::vector<Point>& points, const Vector& newell,
   return area == 0 || newell_area >= min_flat_ratio * area;
 }
 
+// A face's halfedges from mesh.halfedge(f), their source points, and Newell's normal (not unit):
+// well defined for non-planar and non-convex polygons.
+struct FacePolygon {
+  Ring ring;
+  std::vector<Point> points;
+  Vector newell{0, 0, 0};
+};
+FacePolygon face_polygon(const Mesh& mesh, Face f) {
+  FacePolygon face;
+  for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+    face.ring.halfedges.push_back(h);
+    face.points.push_back(mesh.point(mesh.source(h)));
+  }
+  const std::vector<Point>& points = face.points;
+  const std::size_t k = points.size();
+  for (std::size_t i = 0; i < k; ++i)
+    face.newell = face.newell + CGAL::cross_product(points[i] - points[0], points[(i + 1) % k] - points[0]);
+  return face;
+}
+
 }  // namespace
 
 Frame make_frame(const Mesh& mesh) {
@@ -359,17 +379,8 @@ Frame make_frame(const Mesh& mesh) {
     facets[v].emplace_back(std::atan2(std::sqrt(CGAL::cross_product(a, c).squared_length()), a * c), normal);
   };
   for (Face f : mesh.faces()) {
-    Ring ring;
-    std::vector<Point> points;
-    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-      ring.halfedges.push_back(h);
-      points.push_back(mesh.point(mesh.source(h)));
-    }
+    auto [ring, points, newell] = face_polygon(mesh, f);
     const std::size_t k = points.size();
-    // Newell's normal: well defined for non-planar and non-convex polygons.
-    Vector newell(0, 0, 0);
-    for (std::size_t i = 0; i < k; ++i)
-      newell = newell + CGAL::cross_product(points[i] - points[0], points[(i + 1) % k] - points[0]);
     frame.face_normal[f] = unit(newell);
     std::vector<std::array<std::size_t, 3>> triangles;
     frame.face_is_flat[f] = polygon_is_flat(points, newell, triangles);
@@ -450,20 +461,13 @@ InsetCheck check_face_inset(const Mesh& mesh, const Frame& frame, std::size_t r,
 }
 
 std::optional<FaceHole> face_hole(const Mesh& mesh, Face f) {
+  FacePolygon face = face_polygon(mesh, f);
+  std::vector<std::array<std::size_t, 3>> triangles;
+  if (!(face.newell.squared_length() > 0) || !polygon_is_flat(face.points, face.newell, triangles)) return std::nullopt;
   Frame frame;
   frame.faces = 1;
-  Ring& ring = frame.rings.emplace_back();
-  Vector newell(0, 0, 0);
-  const Point& first = mesh.point(mesh.source(mesh.halfedge(f)));
-  for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-    ring.halfedges.push_back(h);
-    newell = newell + CGAL::cross_product(mesh.point(mesh.source(h)) - first, mesh.point(mesh.target(h)) - first);
-  }
-  std::vector<Point> points;
-  for (Halfedge h : ring.halfedges) points.push_back(mesh.point(mesh.source(h)));
-  std::vector<std::array<std::size_t, 3>> triangles;
-  if (!(newell.squared_length() > 0) || !polygon_is_flat(points, newell, triangles)) return std::nullopt;
-  frame.face_normal.push_back(unit(newell));
+  frame.rings.push_back(std::move(face.ring));
+  frame.face_normal.push_back(unit(face.newell));
   frame.face_is_flat.push_back(true);
   return face_hole_of_ring(mesh, frame, 0);
 }

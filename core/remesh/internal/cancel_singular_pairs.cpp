@@ -211,12 +211,6 @@ class SingularPairCancelling {
     return shape.normal * hit.normal > 0 && CGAL::squared_distance(centre, hit.point) <= farthest_before2_;
   }
 
-  std::vector<Point> corners_of(Face f, Vertex moved = Vertex(), const Point& at = Point()) const {
-    std::vector<Point> corners;
-    for (Vertex v : CGAL::vertices_around_face(m_.halfedge(f), m_)) corners.push_back(v == moved ? at : m_.point(v));
-    return corners;
-  }
-
   // The vertices near `touched` (not on the boundary or a feature) relaxed a few times towards
   // their faces' centres on the surface, as the relaxation later does; true when every face
   // around them and around `touched` is then convex, faces the surface's way at its centre, and
@@ -233,7 +227,7 @@ class SingularPairCancelling {
       for (Vertex v : region) {
         if (fixed_[v.idx()] || border_[v.idx()]) continue;
         std::vector<Point> centres;
-        for (Face f : CGAL::faces_around_target(m_.halfedge(v), m_)) centres.push_back(mean_point(corners_of(f)));
+        for (Face f : CGAL::faces_around_target(m_.halfedge(v), m_)) centres.push_back(mean_point(corners_of(m_, f)));
         m_.point(v) = surface_.closest(mean_point(centres)).point;
       }
     std::vector<Face> faces;
@@ -241,7 +235,7 @@ class SingularPairCancelling {
       for (Face f : CGAL::faces_around_target(m_.halfedge(v), m_))
         if (f != Face() && std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
     const bool hold = std::all_of(faces.begin(), faces.end(), [&](Face f) {
-      const std::vector<Point> corners = corners_of(f);
+      const std::vector<Point> corners = corners_of(m_, f);
       const FaceShape shape = shape_of_polygon(corners);
       return shape.convex && shape.sharpest >= std::min(options_.min_corner_deg, sharpest_before_) &&
              close_and_facing(corners, shape);
@@ -286,7 +280,7 @@ class SingularPairCancelling {
       for (Face f : CGAL::faces_around_target(m_.halfedge(w), m_))
         if (f != Face() && std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
     for (Face f : faces) {
-      const std::vector<Point> corners = corners_of(f);
+      const std::vector<Point> corners = corners_of(m_, f);
       sharpest_before_ = std::min(sharpest_before_, shape_of_polygon(corners).sharpest);
       for (std::size_t i = 0; i < corners.size(); ++i)
         longest_before2_ =
@@ -336,8 +330,8 @@ class SingularPairCancelling {
     for (Vertex v : {a, c})
       for (Face g : CGAL::faces_around_target(m_.halfedge(v), m_)) {
         if (g == f) continue;
-        const FaceShape before = shape_of_polygon(corners_of(g));
-        const std::vector<Point> after = corners_of(g, v, merged);
+        const FaceShape before = shape_of_polygon(corners_of(m_, g));
+        const std::vector<Point> after = corners_of(m_, g, v, merged);
         if (!keeps_shape(after, {before.normal}, before.sharpest)) return false;
         for (std::size_t i = 0; i < after.size(); ++i)
           if (CGAL::squared_distance(after[i], after[(i + 1) % after.size()]) > longest_before2_) return false;

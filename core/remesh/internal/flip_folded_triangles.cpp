@@ -5,15 +5,6 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 
 namespace auxmesh::internal {
-namespace {
-
-std::vector<Point> corners_of(const Mesh& m, Face f) {
-  std::vector<Point> corners;
-  for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) corners.push_back(m.point(v));
-  return corners;
-}
-
-}  // namespace
 
 FoldFlips flip_folded_triangles(Mesh& m, const std::vector<bool>& feature_edge, const SurfaceProjection& surface,
                                 int rounds) {

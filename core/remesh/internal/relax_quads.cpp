@@ -14,11 +14,6 @@ const std::vector<Point>& corners_of(const Mesh& m, Face f, std::vector<Point>& 
   return corners;
 }
 
-std::vector<Point> corners_of(const Mesh& m, Face f) {
-  std::vector<Point> corners;
-  return corners_of(m, f, corners);
-}
-
 // The corners with vertex `moved` at `at`.
 const std::vector<Point>& corners_of(const Mesh& m, Face f, Vertex moved, const Point& at,
                                      std::vector<Point>& corners) {
@@ -53,6 +48,16 @@ FaceShape shape_of_polygon(const std::vector<Point>& c) {
     s.sharpest = std::min(s.sharpest, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / M_PI);
   }
   return s;
+}
+
+std::vector<Point> corners_of(const Mesh& m, Face f) {
+  std::vector<Point> corners;
+  return corners_of(m, f, corners);
+}
+
+std::vector<Point> corners_of(const Mesh& m, Face f, Vertex moved, const Point& at) {
+  std::vector<Point> corners;
+  return corners_of(m, f, moved, at, corners);
 }
 
 Point mean_point(const std::vector<Point>& points) {

@@ -35,6 +35,10 @@ bool faces_against(const std::vector<Point>& corners, const SurfaceProjection& s
 /// The mean of the points.
 Point mean_point(const std::vector<Point>& points);
 
+/// The points of f's corners, in order; with `moved`, that corner at `at` instead.
+std::vector<Point> corners_of(const Mesh& mesh, Face f);
+std::vector<Point> corners_of(const Mesh& mesh, Face f, Vertex moved, const Point& at);
+
 /// Whether the face is convex in the plane of its Newell normal, with that normal's orientation.
 bool is_convex_face(const Mesh& mesh, Face f);
 
