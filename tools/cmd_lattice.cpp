@@ -181,16 +181,39 @@ struct LatticeCommand {
     }
     check_extent(longest_side(mesh));
     std::optional<CornerOpening> opening;
+    std::optional<Mesh> unmoved;  // the bow tie mesh before its corners moved
     if (extracted && !keep_corners) {
       CornerOpeningOptions corner_opening;
       corner_opening.strut_width = lattice.strut_width;
       corner_opening.strut_thickness = lattice.strut_thickness;
+      unmoved = mesh;
       opening = open_faces_by_moving_corners(quads, mesh, corner_opening);
+      if (opening->moved_corners == 0) unmoved.reset();
     }
-    // At the print size, with the corners where the lattice puts them.
+    // The moves are kept only when the lattice with them needs no whole-lattice wrap: near input
+    // that crosses itself they can turn a local union into the last resort (the penguin control
+    // mesh at 200 mm: 169 s and half again the volume, against 10 s with its corners kept).
+    bool moves_undone = false;
+    LatticeResult result;
+    if (unmoved && lattice.allow_wrap) {
+      LatticeOptions without_wrap = lattice;
+      without_wrap.allow_wrap = false;
+      try {
+        result = build_lattice(mesh, without_wrap);
+      } catch (const TopologyError&) {
+        std::cerr << input.string()
+                  << ": the corners moved to open narrow faces made the lattice need a whole alpha wrap: "
+                     "they are put back\n";
+        mesh = std::move(*unmoved);
+        moves_undone = true;
+        result = build_lattice(mesh, lattice);
+      }
+    } else {
+      result = build_lattice(mesh, lattice);
+    }
+    // At the print size, with the corners where the lattice put them.
     if (extracted) cells = local_bow_tie_cells(quads, mesh, lattice.strut_width);
-    LatticeResult result = build_lattice(mesh, lattice);
-    if (opening && opening->moved_corners > 0)
+    if (opening && opening->moved_corners > 0 && !moves_undone)
       result.repairs.insert(
           result.repairs.begin(),
           {RepairAction::moved_corners, opening->moved_corners,
@@ -236,7 +259,8 @@ struct LatticeCommand {
       nlohmann::json j = lattice_report(extraction, extracted.has_value(), result, factor, seconds);
       if (remeshed) j["remesh"] = remesh_report(*remeshed, factor);
       if (opening)
-        j["corner_opening"] = {{"narrow_faces", opening->narrow_faces},
+        j["corner_opening"] = {{"moves_undone", moves_undone},
+                               {"narrow_faces", opening->narrow_faces},
                                {"opened_faces", opening->opened_faces},
                                {"leaning_faces", opening->leaning_faces},
                                {"straightened_faces", opening->straightened_faces},
