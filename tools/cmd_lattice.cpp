@@ -1,7 +1,7 @@
 // auxmesh lattice IN -o OUT: quad mesh (extraction first) or any polygon mesh -> printable
 // strut lattice, checked exactly before it is written.
 #include "core/lattice/lattice.h"
-#include "core/lattice/open_faces_by_moving_corners.h"
+#include "core/lattice/lattice_of_bow_ties.h"
 #include "core/lattice/print_orientation.h"
 #include "core/lattice/printable_struts.h"
 #include "core/mechanics/bow_tie_mesh_mechanics.h"
@@ -180,48 +180,16 @@ struct LatticeCommand {
       if (factor != 1.0 && extracted) scale_about_origin(quads, factor);
     }
     check_extent(longest_side(mesh));
-    std::optional<CornerOpening> opening;
-    std::optional<Mesh> unmoved;  // the bow tie mesh before its corners moved
-    if (extracted && !keep_corners) {
-      CornerOpeningOptions corner_opening;
-      corner_opening.strut_width = lattice.strut_width;
-      corner_opening.strut_thickness = lattice.strut_thickness;
-      unmoved = mesh;
-      opening = open_faces_by_moving_corners(quads, mesh, corner_opening);
-      if (opening->moved_corners == 0) unmoved.reset();
-    }
-    // The moves are kept only when the lattice with them needs no whole-lattice wrap: near input
-    // that crosses itself they can turn a local union into the last resort (the penguin control
-    // mesh at 200 mm: 169 s and half again the volume, against 10 s with its corners kept).
-    bool moves_undone = false;
-    LatticeResult result;
-    if (unmoved && lattice.allow_wrap) {
-      LatticeOptions without_wrap = lattice;
-      without_wrap.allow_wrap = false;
-      try {
-        result = build_lattice(mesh, without_wrap);
-      } catch (const TopologyError&) {
-        std::cerr << input.string()
-                  << ": the corners moved to open narrow faces made the lattice need a whole alpha wrap: "
-                     "they are put back\n";
-        mesh = std::move(*unmoved);
-        moves_undone = true;
-        result = build_lattice(mesh, lattice);
-      }
-    } else {
-      result = build_lattice(mesh, lattice);
-    }
+    BowTieLatticeOptions bow_tie_lattice{.lattice = lattice, .move_corners = extracted && !keep_corners};
+    BowTieLatticeResult built = build_lattice_of_bow_ties(quads, mesh, bow_tie_lattice);
+    if (built.moves_undone)
+      std::cerr << input.string()
+                << ": the corners moved to open narrow faces made the lattice need a whole alpha wrap: they are "
+                   "put back\n";
+    LatticeResult& result = built.lattice;
+    const std::optional<CornerOpening>& opening = built.opening;
     // At the print size, with the corners where the lattice put them.
     if (extracted) cells = local_bow_tie_cells(quads, mesh, lattice.strut_width);
-    if (opening && opening->moved_corners > 0 && !moves_undone)
-      result.repairs.insert(
-          result.repairs.begin(),
-          {RepairAction::moved_corners, opening->moved_corners,
-           "warning: bow tie corners moved along their quad edges (their attraction changed locally) so that " +
-               std::to_string(opening->opened_faces) + " of " + std::to_string(opening->narrow_faces) +
-               " faces too narrow for the struts open, and " + std::to_string(opening->straightened_faces) + " of " +
-               std::to_string(opening->leaning_faces) +
-               " whose hole walls leaned into each other no longer do (--keep-corners: not moved)"});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Overhangs for each candidate direction; --orient auto turns the solid (exactly: axis swaps)
     // so that the one needing the least support is up.
@@ -259,7 +227,7 @@ struct LatticeCommand {
       nlohmann::json j = lattice_report(extraction, extracted.has_value(), result, factor, seconds);
       if (remeshed) j["remesh"] = remesh_report(*remeshed, factor);
       if (opening)
-        j["corner_opening"] = {{"moves_undone", moves_undone},
+        j["corner_opening"] = {{"moves_undone", built.moves_undone},
                                {"narrow_faces", opening->narrow_faces},
                                {"opened_faces", opening->opened_faces},
                                {"leaning_faces", opening->leaning_faces},

@@ -6,6 +6,8 @@
 #include "core/extract/extract_bow_ties.h"
 #include "core/lattice/internal/construction.h"
 #include "core/lattice/lattice.h"
+#include "core/lattice/lattice_of_bow_ties.h"
+#include "core/mesh/errors.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/mesh_measures.h"
 #include "core/mesh/models.h"
@@ -162,6 +164,61 @@ TEST(OpenFacesByMovingCorners, narrow_gap_face_opens) {
   test::expect_valid_solid(before.solid);
   test::expect_valid_solid(after.solid);
   EXPECT_LE(filled_narrow(after) + opened_gaps, filled_narrow(before));
+}
+
+// build_lattice_of_bow_ties keeps the moves with their repair, and builds on the moved corners.
+TEST(LatticeOfBowTies, builds_on_the_moved_corners_and_names_the_repair) {
+  const Mesh quads = random_quads_at_default_cell(3);
+  const Opened o = open_corners(quads, 0.8);
+  ASSERT_GT(o.opening.moved_corners, 0u);
+  Mesh bow_ties = o.before;
+  const BowTieLatticeResult built = build_lattice_of_bow_ties(quads, bow_ties);
+  ASSERT_TRUE(built.opening.has_value());
+  EXPECT_FALSE(built.moves_undone);
+  EXPECT_EQ(built.opening->moved_corners, o.opening.moved_corners);
+  for (Vertex v : bow_ties.vertices()) EXPECT_EQ(bow_ties.point(v), o.after.point(v));
+  ASSERT_FALSE(built.lattice.repairs.empty());
+  EXPECT_EQ(built.lattice.repairs.front().action, RepairAction::moved_corners);
+  EXPECT_EQ(built.lattice.repairs.front().count, o.opening.moved_corners);
+  test::expect_valid_solid(built.lattice.solid);
+  // Without the moves: the extracted corners, no opening, the lattice build_lattice makes.
+  Mesh kept = o.before;
+  const BowTieLatticeResult plain = build_lattice_of_bow_ties(quads, kept, {.lattice = {}, .move_corners = false});
+  EXPECT_FALSE(plain.opening.has_value());
+  for (Vertex v : kept.vertices()) EXPECT_EQ(kept.point(v), o.before.point(v));
+  EXPECT_EQ(plain.lattice.solid.number_of_faces(), build_lattice(o.before).solid.number_of_faces());
+}
+
+// When the lattice on the moved corners would need the whole-lattice wrap, the corners go back:
+// forced here by allowing no repair but that wrap, on a mesh whose moved lattice collides.
+TEST(LatticeOfBowTies, moves_are_put_back_when_they_need_the_whole_wrap) {
+  BowTieLatticeOptions options;
+  options.lattice.max_repair_rounds = 0;
+  options.lattice.allow_autorefine = false;
+  options.lattice.allow_local_wrap = false;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const Mesh quads = random_quads_at_default_cell(seed);
+    const Opened o = open_corners(quads, 0.8);
+    if (o.opening.moved_corners == 0) continue;
+    LatticeOptions without_wrap = options.lattice;
+    without_wrap.allow_wrap = false;
+    bool moved_needs_wrap = false;
+    try {
+      build_lattice(o.after, without_wrap);
+    } catch (const TopologyError&) {
+      moved_needs_wrap = true;
+    }
+    Mesh bow_ties = o.before;
+    const BowTieLatticeResult built = build_lattice_of_bow_ties(quads, bow_ties, options);
+    EXPECT_EQ(built.moves_undone, moved_needs_wrap) << "seed " << seed;
+    const Mesh& expected = moved_needs_wrap ? o.before : o.after;
+    for (Vertex v : bow_ties.vertices()) ASSERT_EQ(bow_ties.point(v), expected.point(v)) << "seed " << seed;
+    const bool repair_named =
+        !built.lattice.repairs.empty() && built.lattice.repairs.front().action == RepairAction::moved_corners;
+    EXPECT_EQ(repair_named, !moved_needs_wrap) << "seed " << seed;
+    if (moved_needs_wrap) return;  // the put-back path was taken and checked
+  }
+  ADD_FAILURE() << "no generated mesh's moved lattice needed the whole wrap: the put-back path is untested";
 }
 
 TEST(OpenFacesByMovingCorners, invariants_kept_on_random_meshes) {
