@@ -319,7 +319,7 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
   result.quads = checked(split.quads, {});
   if (options.cancel_singular_pairs) {
     const internal::CancelSingularPairsResult cancelled =
-        internal::cancel_singular_pairs(result.quads, split.on_feature, projection);
+        internal::cancel_singular_pairs(result.quads, split.on_feature, reference, projection);
     result.cancelling_rotations = cancelled.rotations;
     result.cancelling_collapses = cancelled.collapses;
   }

@@ -2,6 +2,7 @@
 
 #include "core/remesh/internal/relax_quads.h"
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <limits>
 #include <numbers>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 namespace auxmesh::internal {
@@ -21,18 +23,125 @@ struct Rotation {
   Vertex a, b, p, q;
 };
 
+// Points on the input surface, each with the normal of the surface there, found by box in a
+// uniform grid: its vertices (their area-weighted normal) and, on faces larger than `spacing`, a
+// barycentric grid of about that spacing (edges included), as the distance measure samples it.
+class InputSamples {
+ public:
+  InputSamples(const Mesh& surface, double spacing) : cell_(4 * spacing) {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    for (Vertex v : surface.vertices()) add(surface.point(v), PMP::compute_vertex_normal(v, surface));
+    for (Face f : surface.faces()) {
+      const std::vector<Point> c = corners_of(surface, f);
+      double longest2 = 0;
+      for (int i = 0; i < 3; ++i) longest2 = std::max(longest2, CGAL::squared_distance(c[i], c[(i + 1) % 3]));
+      const int n = int(std::ceil(std::sqrt(longest2) / spacing));
+      if (n < 2) continue;
+      const Vector normal = PMP::compute_face_normal(f, surface);
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; i + j <= n; ++j) {
+          const int k = n - i - j;
+          if (i == n || j == n || k == n) continue;  // a vertex, already there
+          add(CGAL::ORIGIN + ((c[0] - CGAL::ORIGIN) * i + (c[1] - CGAL::ORIGIN) * j + (c[2] - CGAL::ORIGIN) * k) / n,
+              normal);
+        }
+    }
+    // Grouped by cell: each cell's samples contiguous.
+    std::vector<std::size_t> order(points_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::vector<std::uint64_t> key(points_.size());
+    for (std::size_t i = 0; i < key.size(); ++i) key[i] = key_of(cell_of(points_[i]));
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+    std::vector<Point> points;
+    std::vector<Vector> normals;
+    for (std::size_t i : order) points.push_back(points_[i]), normals.push_back(normals_[i]);
+    points_ = std::move(points), normals_ = std::move(normals);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const std::uint64_t k = key[order[i]];
+      auto [at, added] = range_.try_emplace(k, i, i + 1);
+      if (!added) at->second.second = i + 1;
+    }
+  }
+
+  // f(point, normal) for every sample in `box`.
+  template <class F>
+  void for_each_in(const CGAL::Bbox_3& box, const F& f) const {
+    const std::array<long, 3> low = cell_of(Point(box.xmin(), box.ymin(), box.zmin())),
+                              high = cell_of(Point(box.xmax(), box.ymax(), box.zmax()));
+    for (long x = low[0]; x <= high[0]; ++x)
+      for (long y = low[1]; y <= high[1]; ++y)
+        for (long z = low[2]; z <= high[2]; ++z) {
+          const auto at = range_.find(key_of({x, y, z}));
+          if (at == range_.end()) continue;
+          for (std::size_t i = at->second.first; i < at->second.second; ++i)
+            if (CGAL::do_overlap(box, points_[i].bbox())) f(points_[i], normals_[i]);
+        }
+  }
+
+ private:
+  void add(const Point& p, const Vector& normal) { points_.push_back(p), normals_.push_back(normal); }
+  std::array<long, 3> cell_of(const Point& p) const {
+    return {long(std::floor(p.x() / cell_)), long(std::floor(p.y() / cell_)), long(std::floor(p.z() / cell_))};
+  }
+  static std::uint64_t key_of(const std::array<long, 3>& c) {
+    return (std::uint64_t(c[0]) * 73856093u) ^ (std::uint64_t(c[1]) * 19349663u) ^ (std::uint64_t(c[2]) * 83492791u);
+  }
+
+  double cell_;
+  std::vector<Point> points_;
+  std::vector<Vector> normals_;
+  // Samples by cell key (cells whose keys collide share a range: the box test sorts them out).
+  std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> range_;
+};
+
+// Triangles of faces (fanned from their first corner), with their normals and boxes.
+struct FaceTriangles {
+  std::vector<Kernel::Triangle_3> triangles;
+  std::vector<Vector> normals;
+  std::vector<CGAL::Bbox_3> boxes;
+  CGAL::Bbox_3 box;
+
+  void add(const std::vector<Point>& corners) {
+    for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+      triangles.emplace_back(corners[0], corners[i], corners[i + 1]);
+      normals.push_back(CGAL::cross_product(corners[i] - corners[0], corners[i + 1] - corners[0]));
+      boxes.push_back(triangles.back().bbox());
+      box += boxes.back();
+    }
+  }
+  // The squared distance from p to the closest triangle facing p's normal's way, if below `bound2`.
+  double squared_distance(const Point& p, const Vector& normal, double bound2) const {
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+      if (normals[i] * normal <= 0 || squared_distance_to_box(p, boxes[i]) >= bound2) continue;
+      bound2 = std::min(bound2, CGAL::squared_distance(p, triangles[i]));
+    }
+    return bound2;
+  }
+  static double squared_distance_to_box(const Point& p, const CGAL::Bbox_3& b) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double below = b.min(k) - p[k], above = p[k] - b.max(k);
+      if (below > 0) d2 += below * below;
+      if (above > 0) d2 += above * above;
+    }
+    return d2;
+  }
+};
+
 class SingularPairCancelling {
  public:
   SingularPairCancelling(Mesh& m, const std::vector<bool>& fixed, const SurfaceProjection& surface,
-                         const CancelSingularPairsOptions& options)
+                         const InputSamples& input, const CancelSingularPairsOptions& options)
       : m_(m),
         fixed_(fixed),
         surface_(surface),
+        input_(input),
         options_(options),
         ideal_(m.number_of_vertices(), 4),
         valence_(m.number_of_vertices()),
         border_(m.number_of_vertices()),
-        visited_(m.number_of_vertices(), 0) {
+        visited_(m.number_of_vertices(), 0),
+        in_snapshot_(m.number_of_vertices(), 0) {
     // On the boundary, the ideal valence is one more than the border's angle in right angles.
     for (Vertex v : m_.vertices()) {
       valence_[v.idx()] = int(m_.degree(v)), border_[v.idx()] = m_.is_border(v);
@@ -80,6 +189,7 @@ class SingularPairCancelling {
       pending = std::move(next);
     }
     result.energy_after = energy();
+    result.kept_off_input = kept_off_input_;
     return result;
   }
 
@@ -234,14 +344,71 @@ class SingularPairCancelling {
     for (Vertex v : region)
       for (Face f : CGAL::faces_around_target(m_.halfedge(v), m_))
         if (f != Face() && std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
-    const bool hold = std::all_of(faces.begin(), faces.end(), [&](Face f) {
-      const std::vector<Point> corners = corners_of(m_, f);
-      const FaceShape shape = shape_of_polygon(corners);
-      return shape.convex && shape.sharpest >= std::min(options_.min_corner_deg, sharpest_before_) &&
-             close_and_facing(corners, shape);
-    });
+    const bool hold = std::all_of(faces.begin(), faces.end(),
+                                  [&](Face f) {
+                                    const std::vector<Point> corners = corners_of(m_, f);
+                                    const FaceShape shape = shape_of_polygon(corners);
+                                    return shape.convex &&
+                                           shape.sharpest >= std::min(options_.min_corner_deg, sharpest_before_) &&
+                                           close_and_facing(corners, shape);
+                                  }) &&
+                      keeps_input_close_since_start(region, faces);
     if (!hold) restore(saved);
     return hold;
+  }
+
+  // The faces around `region` (the vertices the search changed and moved), `faces` now, against
+  // those around it in the snapshot: the input must stay as close to them (keeps_input_close),
+  // the snapshot's other faces, unchanged, counted on both sides.
+  bool keeps_input_close_since_start(const std::vector<Vertex>& region, const std::vector<Face>& faces) {
+    ++visit_;
+    for (Vertex v : region) {
+      if (in_snapshot_[v.idx()] != snapshot_visit_) return false;  // beyond what was kept: not judged, not done
+      visited_[v.idx()] = visit_;
+    }
+    FaceTriangles before, after, unchanged;
+    std::vector<std::size_t> others;
+    for (std::size_t i = 0; i < snapshot_corners_.size(); ++i) {
+      const bool changed = std::any_of(snapshot_corners_[i].begin(), snapshot_corners_[i].end(),
+                                       [&](Vertex v) { return visited_[v.idx()] == visit_; });
+      if (changed)
+        before.add(snapshot_points_[i]);
+      else
+        others.push_back(i);
+    }
+    for (Face f : faces) after.add(corners_of(m_, f));
+    // Only the unchanged faces that can be the closest to a sample near the change.
+    const CGAL::Bbox_3 reach = dilated(before.box + after.box, slack_ + std::sqrt(longest_before2_));
+    for (std::size_t i : others) {
+      CGAL::Bbox_3 box;
+      for (const Point& p : snapshot_points_[i]) box += p.bbox();
+      if (CGAL::do_overlap(box, reach)) unchanged.add(snapshot_points_[i]);
+    }
+    return keeps_input_close(before, after, unchanged);
+  }
+
+  // Cutting a tip or a ridge of the input off shows on the input's side only: no sample of the
+  // input near the changed faces may end farther from the faces facing its way (`after`, or the
+  // `unchanged` ones around) than it was from `before` and `unchanged`, unless it ends within the
+  // slack of them (a fraction of the edge length there: no part of the Hausdorff distance).
+  bool keeps_input_close(const FaceTriangles& before, const FaceTriangles& after, const FaceTriangles& unchanged) {
+    if (!std::isfinite(slack_)) return true;  // no guard
+    const CGAL::Bbox_3 box = dilated(before.box + after.box, slack_);
+    const double slack2 = slack_ * slack_, inf = std::numeric_limits<double>::infinity();
+    bool kept = true;
+    input_.for_each_in(box, [&](const Point& p, const Vector& normal) {
+      if (!kept || after.squared_distance(p, normal, slack2) < slack2) return;
+      const double now2 = unchanged.squared_distance(p, normal, after.squared_distance(p, normal, inf));
+      if (now2 <= slack2) return;
+      const double then2 = unchanged.squared_distance(p, normal, before.squared_distance(p, normal, inf));
+      if (now2 > then2 * (1 + 1e-9)) kept = false;
+    });
+    if (!kept) ++kept_off_input_;
+    return kept;
+  }
+
+  static CGAL::Bbox_3 dilated(const CGAL::Bbox_3& b, double by) {
+    return {b.xmin() - by, b.ymin() - by, b.zmin() - by, b.xmax() + by, b.ymax() + by, b.zmax() + by};
   }
 
   void restore(const std::vector<std::pair<Vertex, Point>>& saved) {
@@ -272,13 +439,12 @@ class SingularPairCancelling {
 
   // The sharpest corner of the faces within `rings` of v, and the squared distance of the
   // farthest of their centres from the surface.
+  // Also keeps the faces a few rings farther, as they are (what keeps_input_close_since_start
+  // compares with), and sets the input guard's slack from their mean edge length.
   void measure_near(Vertex v, int rings) {
     const std::vector<Vertex> near = rings_around({v}, rings);
     sharpest_before_ = 180, farthest_before2_ = 0, longest_before2_ = 0;
-    std::vector<Face> faces;
-    for (Vertex w : near)
-      for (Face f : CGAL::faces_around_target(m_.halfedge(w), m_))
-        if (f != Face() && std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
+    const std::vector<Face> faces = faces_around(near);
     for (Face f : faces) {
       const std::vector<Point> corners = corners_of(m_, f);
       sharpest_before_ = std::min(sharpest_before_, shape_of_polygon(corners).sharpest);
@@ -288,6 +454,33 @@ class SingularPairCancelling {
       const Point centre = mean_point(corners);
       farthest_before2_ = std::max(farthest_before2_, CGAL::squared_distance(centre, surface_.closest(centre).point));
     }
+    // The snapshot reaches two rings beyond what a search of `depth` rotations can change.
+    const std::vector<Vertex> kept = rings_around({v}, rings + 2);
+    ++snapshot_visit_;
+    for (Vertex w : kept) in_snapshot_[w.idx()] = snapshot_visit_;
+    snapshot_corners_.clear(), snapshot_points_.clear();
+    double edges = 0;
+    std::size_t count = 0;
+    for (Face f : faces_around(kept)) {
+      auto& corners = snapshot_corners_.emplace_back();
+      for (Vertex w : CGAL::vertices_around_face(m_.halfedge(f), m_)) corners.push_back(w);
+      snapshot_points_.push_back(corners_of(m_, f));
+      const std::vector<Point>& p = snapshot_points_.back();
+      for (std::size_t i = 0; i < p.size(); ++i)
+        edges += std::sqrt(CGAL::squared_distance(p[i], p[(i + 1) % p.size()]));
+      count += p.size();
+    }
+    slack_ = options_.input_slack * edges / double(std::max<std::size_t>(count, 1));
+  }
+
+  // The faces around the vertices, each once.
+  std::vector<Face> faces_around(const std::vector<Vertex>& vertices) {
+    std::vector<Face> faces;
+    ++visit_;
+    for (Vertex w : vertices)
+      for (Face f : CGAL::faces_around_target(m_.halfedge(w), m_))
+        if (f != Face() && first_visit(face_visit_, f.idx())) faces.push_back(f);
+    return faces;
   }
 
   // Re-splits the hexagon of the two quads around a-b along p-q.
@@ -344,6 +537,22 @@ class SingularPairCancelling {
       for (const Kernel::Triangle_3& t : fan) nearest2 = std::min(nearest2, CGAL::squared_distance(m_.point(v), t));
       if (nearest2 > farthest_before2_) return false;
     }
+    // And no other part of the input cut off: the faces around a and c before and after, the
+    // faces around their corners unchanged.
+    {
+      FaceTriangles before, after, unchanged;
+      const std::vector<Face> patch = faces_around({a, c});
+      std::vector<Vertex> corners;
+      for (Face g : patch) {
+        before.add(corners_of(m_, g));
+        bool around_a = false;
+        for (Vertex w : CGAL::vertices_around_face(m_.halfedge(g), m_)) corners.push_back(w), around_a |= w == a;
+        if (g != f) after.add(corners_of(m_, g, around_a ? a : c, merged));
+      }
+      for (Face g : faces_around(corners))
+        if (std::find(patch.begin(), patch.end(), g) == patch.end()) unchanged.add(corners_of(m_, g));
+      if (!keeps_input_close(before, after, unchanged)) return false;
+    }
     // Two triangles across a-c, then the edge collapsed: the triangles go, a-b joins c-b, a-d joins c-d.
     Halfedge into_a = h, into_c = m_.next(m_.next(h));
     CGAL::Euler::split_face(into_a, into_c, m_);
@@ -357,13 +566,22 @@ class SingularPairCancelling {
   Mesh& m_;
   const std::vector<bool>& fixed_;
   const SurfaceProjection& surface_;
+  const InputSamples& input_;
   const CancelSingularPairsOptions& options_;
   std::vector<int> ideal_;    // per vertex index: the valence of no energy
   std::vector<int> valence_;  // per vertex index, kept through every operation
   std::vector<char> border_;  // per vertex index: on the boundary (no operation changes that)
   std::size_t collapsed_in_search_ = 0;
-  long rotations_left_ = 0;                           // in the search from one vertex
-  std::vector<std::size_t> visited_;                  // per vertex index: the last rings_around that reached it
+  long rotations_left_ = 0;           // in the search from one vertex
+  std::vector<std::size_t> visited_;  // per vertex index: the last rings_around that reached it
+  // The faces near the vertex searched from as they were before the search (measure_near), as
+  // corners and points; in_snapshot_ per vertex index: snapshot_visit_ when among them.
+  std::vector<std::vector<Vertex>> snapshot_corners_;
+  std::vector<std::vector<Point>> snapshot_points_;
+  std::vector<std::size_t> in_snapshot_;
+  std::size_t snapshot_visit_ = 0;
+  double slack_ = 0;  // the input guard's, from the snapshot's edge length
+  std::size_t kept_off_input_ = 0;
   std::vector<std::size_t> face_visit_, edge_visit_;  // per index: the last search node that listed it
   std::size_t visit_ = 0;
   double sharpest_before_ = 180, farthest_before2_ = 0,
@@ -372,9 +590,13 @@ class SingularPairCancelling {
 
 }  // namespace
 
-CancelSingularPairsResult cancel_singular_pairs(Mesh& m, std::vector<bool>& fixed, const SurfaceProjection& surface,
+CancelSingularPairsResult cancel_singular_pairs(Mesh& m, std::vector<bool>& fixed, const Mesh& reference,
+                                                const SurfaceProjection& surface,
                                                 const CancelSingularPairsOptions& options) {
-  SingularPairCancelling cancelling(m, fixed, surface, options);
+  double edges = 0;
+  for (Edge e : m.edges()) edges += std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
+  const InputSamples input(reference, edges / double(std::max<std::size_t>(m.number_of_edges(), 1)) / 4);
+  SingularPairCancelling cancelling(m, fixed, surface, input, options);
   const CancelSingularPairsResult result = cancelling.run();
   auto fixed_map = m.add_property_map<Vertex, bool>("v:cancel_fixed", false).first;
   for (Vertex v : m.vertices()) fixed_map[v] = fixed[v.idx()];

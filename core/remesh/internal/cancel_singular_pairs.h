@@ -38,21 +38,29 @@ struct CancelSingularPairsOptions {
   // needles at features) the sequences grow exponentially (the skull at the 12.8 mm cell: 76 s).
   long rotations_per_search = 2000;
   int smoothing_sweeps = 4;  // of the vertices around an applied sequence, before its faces are checked
+  // The input-side guard: a sample of the input near a change may end farther from the quads
+  // than it was only within this fraction of the mean edge length there (infinity: no guard).
+  // At 0.2 up to half of the regular fraction's gain was lost; the Hausdorff distances of the
+  // data folder's meshes are 0.5-0.75 of an edge.
+  double input_slack = 0.35;
 };
 
 struct CancelSingularPairsResult {
   std::size_t rotations = 0;  // edge rotations applied (within accepted sequences)
   std::size_t collapses = 0;  // diagonal collapses applied
   long energy_before = 0, energy_after = 0;
+  std::size_t kept_off_input = 0;  // sequences and collapses refused because they left the input farther
 };
 
-/// \pre `quads` is a valid, oriented, pure-quad mesh without removed elements, on `surface`;
+/// \pre `quads` is a valid, oriented, pure-quad mesh without removed elements, on `surface`, the
+///      search structure over the triangle mesh `reference` (whose points the input guard samples);
 ///      `fixed` per vertex index: on a boundary or sharp feature (kept in place, edges between two
 ///      such vertices kept). A collapsed quad's merged vertex goes to the closest point on `surface`
 ///      of its two corners' midpoint.
 /// \post `quads` is valid and pure-quad with the same Euler characteristic, components and
 ///      boundary loops, without removed elements; `fixed` is indexed by its vertices again.
-CancelSingularPairsResult cancel_singular_pairs(Mesh& quads, std::vector<bool>& fixed, const SurfaceProjection& surface,
+CancelSingularPairsResult cancel_singular_pairs(Mesh& quads, std::vector<bool>& fixed, const Mesh& reference,
+                                                const SurfaceProjection& surface,
                                                 const CancelSingularPairsOptions& options = {});
 
 }  // namespace auxmesh::internal

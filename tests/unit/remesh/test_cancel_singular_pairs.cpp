@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <map>
 
 namespace auxmesh {
@@ -82,7 +84,7 @@ TEST(CancelSingularPairs, planted_pairs_on_a_grid_cancel) {
 
   std::vector<bool> fixed(quads.number_of_vertices(), false);
   for (Vertex v : quads.vertices()) fixed[v.idx()] = quads.is_border(v);
-  const internal::CancelSingularPairsResult r = internal::cancel_singular_pairs(quads, fixed, surface);
+  const internal::CancelSingularPairsResult r = internal::cancel_singular_pairs(quads, fixed, plane, surface);
 
   const QuadMeshQuality after = measure_quad_mesh(quads);
   EXPECT_EQ(after.irregular_vertices, 0u) << "of " << before.irregular_vertices;
@@ -106,6 +108,53 @@ TEST(CancelSingularPairs, planted_pairs_on_a_grid_cancel) {
   EXPECT_EQ(border, std::size_t(4 * n));
 }
 
+// A tip of the input under a vertex next to a planted 3-5 pair (a cell high, on a grid of unit
+// cells): rotating the pair away and smoothing the vertices around pulls that vertex down the
+// tip, and every shape check holds (the faces get flatter, their centres closer to the surface).
+// Without the input-side guard the tip is cut by 0.85 cells; with it, it stays on the quads.
+TEST(CancelSingularPairs, input_guard_keeps_a_tip_the_smoothing_would_cut) {
+  const int n = 12;
+  PolygonSoup soup = polygon_soup_of(make_grid(n, n, 1.0));
+  std::map<std::pair<int, int>, std::size_t> at;
+  for (std::size_t i = 0; i < soup.points.size(); ++i)
+    at[{int(std::lround(soup.points[i][0])), int(std::lround(soup.points[i][1]))}] = i;
+  rotate_edge(soup, at[{5, 5}], at[{6, 5}]);
+  Mesh planted = build_checked_mesh(soup, "planted grid", {});
+  smooth_inside(planted, 30);
+  // The tip: the vertex nearest (4, 5), beside the pair, lifted a cell, on the input and the quads alike.
+  Vertex apex;
+  for (Vertex v : planted.vertices())
+    if (apex == Vertex() || CGAL::squared_distance(planted.point(v), Point(4, 5, 0)) <
+                                CGAL::squared_distance(planted.point(apex), Point(4, 5, 0)))
+      apex = v;
+  planted.point(apex) = Point(planted.point(apex).x(), planted.point(apex).y(), 1);
+  const Point tip = planted.point(apex);
+  Mesh input = planted;
+  internal::triangulate_polygons(input);
+  const internal::SurfaceProjection surface(input);
+  ASSERT_GT(measure_quad_mesh(planted).irregular_vertices, 0u);
+
+  // How far the input's tip ends from the quads.
+  const auto tip_distance = [&](const internal::CancelSingularPairsOptions& options,
+                                internal::CancelSingularPairsResult& r) {
+    Mesh quads = planted;
+    std::vector<bool> fixed(quads.number_of_vertices(), false);
+    for (Vertex v : quads.vertices()) fixed[v.idx()] = quads.is_border(v);
+    r = internal::cancel_singular_pairs(quads, fixed, input, surface, options);
+    internal::triangulate_polygons(quads);
+    return std::sqrt(internal::SurfaceProjection(quads).squared_distance(tip));
+  };
+  internal::CancelSingularPairsOptions unguarded;
+  unguarded.input_slack = std::numeric_limits<double>::infinity();
+  const internal::CancelSingularPairsOptions guarded;
+  internal::CancelSingularPairsResult without, with;
+  const double cut = tip_distance(unguarded, without), kept = tip_distance(guarded, with);
+  EXPECT_GT(without.rotations, 0u);
+  EXPECT_GT(cut, 0.5) << "without the guard the smoothing must cut the tip (else this test shows nothing)";
+  EXPECT_GT(with.kept_off_input, 0u);
+  EXPECT_LE(kept, guarded.input_slack) << "the tip is cut with the guard too (cut without it: " << cut << ")";
+}
+
 TEST(CancelSingularPairs, regular_grid_is_left_as_it_is) {
   Mesh quads = make_grid(8, 6, 0.5);
   Mesh plane = quads;
@@ -113,7 +162,7 @@ TEST(CancelSingularPairs, regular_grid_is_left_as_it_is) {
   const internal::SurfaceProjection surface(plane);
   const Mesh before = quads;
   std::vector<bool> fixed(quads.number_of_vertices(), false);
-  const internal::CancelSingularPairsResult r = internal::cancel_singular_pairs(quads, fixed, surface);
+  const internal::CancelSingularPairsResult r = internal::cancel_singular_pairs(quads, fixed, plane, surface);
   EXPECT_EQ(r.rotations + r.collapses, 0u);
   ASSERT_EQ(quads.number_of_vertices(), before.number_of_vertices());
   for (Vertex v : quads.vertices()) EXPECT_EQ(quads.point(v), before.point(v));
