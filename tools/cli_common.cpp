@@ -97,6 +97,7 @@ nlohmann::json remesh_report(const RemeshResult& r, double scale) {
           {"unpaired_triangles", r.unpaired_triangles},
           {"folded_faces", r.folded_faces},
           {"rotated_edges", r.rotated_edges},
+          {"cancelled_singular_pairs", {{"rotations", r.cancelling_rotations}, {"collapses", r.cancelling_collapses}}},
           {"sharp_edges", r.sharp_edges},
           {"small_components", r.small_components},
           {"input", topology_json(r.input_topology)},
@@ -115,6 +116,9 @@ void print_remesh_table(std::FILE* out, const std::string& name, const RemeshRes
   std::fprintf(out, "  irregular vertices %zu of %zu (regular %.1f%%), %zu lone triangles split in three\n",
                r.irregular_vertices, std::size_t(r.quads.number_of_vertices()), 100 * r.regular_fraction,
                r.unpaired_triangles);
+  if (r.cancelling_rotations + r.cancelling_collapses > 0)
+    std::fprintf(out, "  singular pairs cancelled by %zu edge rotation(s) and %zu diagonal collapse(s)\n",
+                 r.cancelling_rotations, r.cancelling_collapses);
   std::fprintf(out, "  edge length mean %.3g mm (target %.3g, min %.3g, max %.3g); Hausdorff %.3g mm, mean %.3g mm\n",
                r.edge_length.mean, r.target_edge, r.edge_length.min, r.edge_length.max, r.hausdorff, r.mean_distance);
   std::fprintf(out, "  topology kept: Euler characteristic %ld, %zu component(s), %zu boundary loop(s)",
