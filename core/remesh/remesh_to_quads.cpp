@@ -322,6 +322,20 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
         internal::cancel_singular_pairs(result.quads, split.on_feature, reference, projection);
     result.cancelling_rotations = cancelled.rotations;
     result.cancelling_collapses = cancelled.collapses;
+    // Checked again, and rebuilt in the order a file would give (vertices in index order, so
+    // `on_feature` still fits): the extraction of the rotated mesh as it came out of the Euler
+    // operations failed on the vase at a 26 mm cell (a bow tie mesh of Euler characteristic -1
+    // from a quad mesh of 0), and of the same mesh written and read back did not.
+    PolygonSoup soup;
+    for (Vertex v : result.quads.vertices()) {
+      const Point& p = result.quads.point(v);
+      soup.points.push_back({p.x(), p.y(), p.z()});
+    }
+    for (Face f : result.quads.faces()) {
+      auto& face = soup.faces.emplace_back();
+      for (Vertex v : CGAL::vertices_around_face(result.quads.halfedge(f), result.quads)) face.push_back(v.idx());
+    }
+    result.quads = checked(soup, {});
   }
   internal::relax_quads(result.quads, split.on_feature, projection, result.target_edge, options.relaxation_sweeps);
 
