@@ -140,6 +140,10 @@ RemeshResult remesh_before_extraction(const Mesh& mesh, std::optional<double> ce
   // lattice to follow its shape: the triangle pairing leaves fewer filled faces there
   // (docs/remesh.md measures both).
   options.method = RemeshMethod::triangle_pairing;
+  // Without the singularity cancellation: at this cell its more regular quads do not give fewer
+  // filled faces (the five triangle meshes at 100 mm: 1319 of 4778 filled without, 1362 of 4727
+  // with; docs/performance.md).
+  options.cancel_singular_pairs = false;
   std::fprintf(stderr, "%s: %s: remeshed to quads at a %g mm cell first\n", name.c_str(), why.c_str(), *options.cell);
   RemeshResult result = remesh_to_quads(mesh, options);
   print_remesh_table(stderr, name, result, scale);

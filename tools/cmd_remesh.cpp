@@ -56,9 +56,11 @@ void add_remesh(CLI::App& app) {
   sub->add_flag("--lattice-flow", command->remesh.lattice_flow,
                 "with --method field: mend the lattice's tears that have a partner nearby by a minimum-cost flow, "
                 "then snap the vertices to the lattice solved again (off by default: not better on every mesh)");
-  sub->add_flag("--cancel-singular-pairs", command->remesh.cancel_singular_pairs,
-                "cancel valence 3-5 pairs on the final quads by edge rotations and diagonal collapses (off by "
-                "default: more regular quads, but a larger Hausdorff distance on some meshes)");
+  sub->add_flag(
+      "--cancel-singular-pairs,!--no-cancel-singular-pairs", command->remesh.cancel_singular_pairs,
+      "cancel valence 3-5 pairs on the final quads by edge rotations and diagonal collapses (on by "
+      "default; --no-cancel-singular-pairs leaves them: fewer regular vertices, in a fifth to two fifths of the "
+      "time)");
   sub->add_option("--seed", command->remesh.seed, "orders the field's sweeps and breaks ties: same seed, same mesh");
   sub->add_option("--sharp-angle", command->remesh.sharp_angle_deg,
                   "edges with a dihedral angle above this (degrees) are features the quads follow");

@@ -38,11 +38,11 @@ struct RemeshOptions {
   // Hausdorff and mean distance on some meshes (docs/performance.md).
   bool lattice_flow = false;
   // Singular vertices cancelled on the final quads by edge rotations and diagonal collapses that
-  // lower a valence energy (docs/remesh.md, step 9), before the relaxation. Off by default: the
-  // regular fraction rises on every mesh, but the Hausdorff distance does on two of ten
-  // mesh/route cases, and the vase's lattice at a 26 mm cell gets faces closed for collisions
-  // (docs/performance.md).
-  bool cancel_singular_pairs = false;
+  // lower a valence energy (docs/remesh.md, step 9), before the relaxation; a change that leaves
+  // the input farther from the quads is undone. The regular fraction rises on every mesh and
+  // route; the Hausdorff distance stays within the seeds' spread (docs/performance.md). `lattice`
+  // and `extract --cell` leave it out: at their cell it fills more bow tie faces.
+  bool cancel_singular_pairs = true;
 };
 
 struct EdgeLengthStats {
