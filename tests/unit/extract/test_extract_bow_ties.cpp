@@ -269,6 +269,34 @@ TEST(ExtractModels, goblet_and_vase_match_the_papers_counts) {
   }
 }
 
+// A valid mesh whose border vertices point at an inner halfedge (as Euler operations, e.g. a
+// collapse or a rotation, may leave them; CGAL's add_face keeps a border one there) extracts as
+// the same mesh built from a polygon soup does.
+TEST(ExtractModels, border_vertices_pointing_inwards_extract_the_same) {
+  for (const Mesh& built : {make_vase(), make_cylinder(12, 5), make_grid(8, 6)}) {
+    Mesh turned = built;
+    std::size_t moved = 0;
+    for (Vertex v : turned.vertices()) {
+      if (!turned.is_border(v)) continue;
+      for (Halfedge h : CGAL::halfedges_around_target(turned.halfedge(v), turned))
+        if (!turned.is_border(h) && !turned.is_border(turned.opposite(h))) {
+          turned.set_halfedge(v, h);
+          ++moved;
+          break;
+        }
+    }
+    ASSERT_GT(moved, 0u);
+    for (Face f : turned.faces())  // and every face starts at another corner
+      for (int k = 0; k < int(f.idx() % 4); ++k) turned.set_halfedge(f, turned.next(turned.halfedge(f)));
+    const ExtractResult expected = extract_bow_ties(built), r = extract_bow_ties(turned);
+    EXPECT_EQ(r.pairing.paired_quads, expected.pairing.paired_quads);
+    EXPECT_EQ(r.pairing.internally_paired_quads, expected.pairing.internally_paired_quads);
+    EXPECT_EQ(r.bow_tie_mesh.number_of_faces(), expected.bow_tie_mesh.number_of_faces());
+    EXPECT_EQ(r.bow_tie_mesh.number_of_vertices(), expected.bow_tie_mesh.number_of_vertices());
+    expect_valid_bow_tie_mesh(turned, r.bow_tie_mesh);
+  }
+}
+
 TEST(ExtractModels, every_model_keeps_the_invariants) {
   for (const std::string& name : model_names()) {
     for (auto [w, h] : {std::pair{6, 4}, std::pair{7, 5}, std::pair{3, 3}}) {
