@@ -18,6 +18,7 @@ endif()
 
 find_package(CGAL REQUIRED)
 find_package(Boost REQUIRED)
+find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
@@ -80,6 +81,8 @@ auxmesh_stage(mechanics core/mechanics sheet)
 target_link_libraries(auxmesh_io PRIVATE PkgConfig::LIB3MF PkgConfig::PUGIXML $<LINK_ONLY:PkgConfig::CAIRO>)
 # Only the picture renderer includes Cairo.
 set_source_files_properties(io/render_picture.cpp PROPERTIES INCLUDE_DIRECTORIES "${CAIRO_INCLUDE_DIRS}")
+# The pairing runs its restarts and starts on several threads (core/extract/internal/parallel_tasks.h).
+target_link_libraries(auxmesh_extract PRIVATE Threads::Threads)
 target_link_libraries(auxmesh_remesh PRIVATE Eigen3::Eigen)
 target_link_libraries(auxmesh_mechanics PRIVATE Eigen3::Eigen)
 # CGAL's 3MF code is compiled only where CGAL_LINKED_WITH_3MF is defined, and it defines

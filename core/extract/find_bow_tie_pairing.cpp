@@ -10,10 +10,14 @@
 #include "core/extract/internal/bow_tie_corners.h"
 #include "core/extract/internal/global_pairing.h"
 #include "core/extract/internal/internally_paired_upper_bound.h"
+#include "core/extract/internal/parallel_tasks.h"
 #include "core/extract/internal/stripe_walk.h"
 #include "core/mesh/errors.h"
 
+#include <algorithm>
+#include <atomic>
 #include <deque>
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
@@ -160,15 +164,9 @@ Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options) {
     }
   }
 
-  PairingResult best;
-  BowTieUp best_up(face_count);
-  std::vector<internal::InternalBowTieSite> best_sites;
-  best.quads = 0;
-  for (Face f : quads.faces()) best.quads += quads.degree(f) == 4 ? 1 : 0;
-  bool have_best = false;
-  std::vector<BowTieUp> runs;  // every restart's pairing, proposals for the global pairing
-  const internal::InternalBowTieSiteFinder site_finder(quads);
-  std::vector<internal::InternalBowTieSite> sites;
+  // Every restart's start, drawn in order from the one stream, so that they do not depend on how
+  // the restarts then run.
+  std::vector<Halfedge> restart_starts;
   for (int run = 0; run < options.restarts && face_count > 0; ++run) {
     Halfedge start = run == 0 ? user_start : Halfedge();
     if (start == Halfedge()) {
@@ -179,38 +177,100 @@ Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options) {
       for (std::uint64_t k = rng() % 4; k > 0; --k) h = quads.next(h);
       start = h;
     }
-    search.run(start);
-    if (options.method == PairingMethod::global) runs.push_back(search.up());
-    site_finder.find(search.up(), sites);
-    const std::size_t paired = search.paired_quads(), inner = internally_paired(sites);
-    if (!have_best || paired > best.paired_quads ||
-        (paired == best.paired_quads && inner > best.internally_paired_quads)) {
-      have_best = true;
-      best.paired_quads = paired;
-      best.internally_paired_quads = inner;
-      best.bow_ties = paired / 2;
-      best.internal_bow_ties = sites.size();
-      best.best_restart = run;
-      best_up = search.up();
-      best_sites = sites;
-    }
-    // Every quad internally paired: no later restart can be kept (it would have to be strictly
-    // better), and the global pairing can accept no move (each must raise a count). Stopping here
-    // gives the same result; a regular torus stops after one restart.
-    if (best.internally_paired_quads == best.quads) break;
+    restart_starts.push_back(start);
   }
+
+  PairingResult best;
+  best.quads = 0;
+  for (Face f : quads.faces()) best.quads += quads.degree(f) == 4 ? 1 : 0;
+  const std::size_t threads = internal::thread_count(options.threads);
+  std::vector<BowTieUp> runs;  // every restart's pairing, proposals for the global pairing
+  if (options.method == PairingMethod::global) runs.resize(restart_starts.size());
+  const internal::InternalBowTieSiteFinder site_finder(quads);
+  // The restarts on `threads` threads, each keeping the best it ran: the most paired quads, then
+  // the most internally paired, then the earliest (in order, a later restart was kept only when
+  // strictly better). Once a restart internally pairs every quad, no later one can be kept and
+  // the global pairing can accept no move (each must raise a count): later ones are skipped, and
+  // the earliest such restart is the result. The first runs alone, so that a regular torus runs
+  // one restart whatever the threads.
+  struct Kept {
+    int run = -1;
+    std::size_t paired = 0, inner = 0;
+    BowTieUp up;
+    std::vector<internal::InternalBowTieSite> sites;
+    bool over(const Kept& other) const {
+      if (other.run < 0) return true;
+      if (paired != other.paired) return paired > other.paired;
+      if (inner != other.inner) return inner > other.inner;
+      return run < other.run;
+    }
+  };
+  struct Worker {
+    std::unique_ptr<PairingSearch> search;
+    std::vector<internal::InternalBowTieSite> sites;
+    Kept kept;
+  };
+  std::vector<Worker> workers(std::max<std::size_t>(1, std::min(threads, restart_starts.size())));
+  std::atomic<std::size_t> all_internal{restart_starts.size()};  // the earliest such restart so far
+  auto run_restart = [&](std::size_t run, std::size_t worker_index) {
+    if (run > all_internal.load()) return;
+    Worker& worker = workers[worker_index];
+    if (!worker.search) worker.search = std::make_unique<PairingSearch>(quads);
+    PairingSearch& search = *worker.search;
+    search.run(restart_starts[run]);
+    if (!runs.empty()) runs[run] = search.up();
+    site_finder.find(search.up(), worker.sites);
+    Kept candidate;
+    candidate.run = int(run);
+    candidate.paired = search.paired_quads();
+    candidate.inner = internally_paired(worker.sites);
+    if (!candidate.over(worker.kept)) return;
+    candidate.up = search.up();
+    candidate.sites = worker.sites;
+    worker.kept = std::move(candidate);
+    if (worker.kept.inner == best.quads)
+      for (std::size_t seen = all_internal.load(); run < seen && !all_internal.compare_exchange_weak(seen, run);) {
+      }
+  };
+  if (!restart_starts.empty()) run_restart(0, 0);
+  if (all_internal.load() != 0 && restart_starts.size() > 1)
+    internal::run_tasks(restart_starts.size() - 1, threads,
+                        [&](std::size_t i, std::size_t worker) { run_restart(i + 1, worker); });
+  Kept kept;
+  for (Worker& worker : workers)
+    if (worker.kept.run >= 0 && worker.kept.over(kept)) kept = std::move(worker.kept);
+  workers.clear();
+  if (kept.run < 0) kept.up.assign(face_count, Halfedge());  // no faces
+  BowTieUp best_up = std::move(kept.up);
+  std::vector<internal::InternalBowTieSite> best_sites = std::move(kept.sites), sites;
+  best.paired_quads = kept.paired;
+  best.internally_paired_quads = kept.inner;
+  best.bow_ties = kept.paired / 2;
+  best.internal_bow_ties = best_sites.size();
+  best.best_restart = std::max(kept.run, 0);
   best.restarts = options.restarts;
   best.seed = options.seed;
   best.starts = options.starts;
   best.method = options.method;
   best.greedy_paired_quads = best.paired_quads;
   best.greedy_internally_paired_quads = best.internally_paired_quads;
-  best.internally_paired_upper_bound = internal::internally_paired_upper_bound(quads, best_up);
 
-  if (options.method == PairingMethod::global && face_count > 0 && best.internally_paired_quads < best.quads) {
-    BowTieUp improved = best_up;
-    const internal::GlobalPairingStats stats =
-        internal::improve_pairing_globally(quads, improved, runs, {.seed = options.seed, .starts = options.starts});
+  // The upper bound beside the global pairing (it starts from the greedy result, which neither changes).
+  const bool improve =
+      options.method == PairingMethod::global && face_count > 0 && best.internally_paired_quads < best.quads;
+  BowTieUp improved;
+  internal::GlobalPairingStats stats;
+  internal::run_tasks(improve ? 2 : 1, threads, [&](std::size_t task, std::size_t) {
+    if (task == 0) {
+      best.internally_paired_upper_bound = internal::internally_paired_upper_bound(quads, best_up);
+      return;
+    }
+    improved = best_up;
+    stats = internal::improve_pairing_globally(quads, improved, runs,
+                                               {.seed = options.seed, .starts = options.starts, .threads = threads});
+  });
+
+  if (improve) {
     // Counted again by the same code as the greedy result: the improvement is kept only if it
     // is one by that count too, so global is never below greedy whatever the local search did.
     site_finder.find(improved, sites);

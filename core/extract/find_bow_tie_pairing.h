@@ -25,6 +25,9 @@ struct PairingOptions {
   // internally pair more quads; the best is annealed too if it beats the kept one's (never fewer
   // internally paired quads than starts = 1, nor paired quads than greedy; up to 2.3x its time)
   std::size_t starts = 4;
+  // Threads for the restarts, the bound and the global pairing's starts (0: the hardware's). The
+  // result does not depend on it: the same mesh, options and seed give the same pairing.
+  std::size_t threads = 0;
   std::optional<std::size_t> start_face;  // first search starts here (face index) if given
   std::optional<std::size_t> pair_face;   // ... paired with this edge neighbour if given
 };

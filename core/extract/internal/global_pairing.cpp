@@ -26,6 +26,7 @@
 #include "core/extract/internal/global_pairing.h"
 
 #include "core/extract/internal/flat_connectivity.h"
+#include "core/extract/internal/parallel_tasks.h"
 #include "core/extract/internal/stripe_walk.h"
 
 #include <algorithm>
@@ -994,41 +995,58 @@ GlobalPairingStats improve_pairing_globally(const Mesh& mesh, BowTieUp& up, cons
       if (const long inner = first->search->internally_paired_quads_of(proposals[i]); inner > floor_inner)
         ranked.emplace_back(-inner, i);
   std::sort(ranked.begin(), ranked.end());
-  first->search->improve_strictly(proposals);
-  add_stats(first->search->stats(), {});
-
-  // The strict search from each other start, without the fusion (which would pull it towards the
-  // restarts, `up` among them); the best one that keeps both counts of `up` is kept if it does
-  // better than the first start's (options.anneal_every_start: every one that keeps them).
-  std::unique_ptr<Start> other;
-  std::vector<std::unique_ptr<Start>> others;
-  std::vector<std::size_t> taken;
+  std::vector<std::size_t> taken;  // the other starts, distinct
   for (const auto& entry : ranked) {
     const std::size_t i = entry.second;  // not a structured binding: clang 14 cannot capture one
     if (taken.size() + 1 >= options.starts) break;
     if (std::any_of(taken.begin(), taken.end(), [&](std::size_t j) { return proposals[j] == proposals[i]; })) continue;
     taken.push_back(i);
-    auto start = std::make_unique<Start>(mesh, proposals[i]);
+  }
+
+  // The strict searches, each start on its own (concurrently): from the first with the fusion, from
+  // each other one without it (which would pull it towards the restarts, `up` among them). Those
+  // that lose a count of `up` are dropped.
+  const std::size_t threads = thread_count(options.threads);
+  std::vector<std::unique_ptr<Start>> strict(taken.size());
+  std::vector<GlobalPairingStats> strict_stats(taken.size());
+  run_tasks(1 + taken.size(), threads, [&](std::size_t task, std::size_t) {
+    if (task == 0) {
+      first->search->improve_strictly(proposals);
+      return;
+    }
+    auto start = std::make_unique<Start>(mesh, proposals[taken[task - 1]]);
     start->search->improve_strictly({});
-    add_stats(start->search->stats(), {});
-    if (start->search->paired_quads() < floor_paired || start->search->internally_paired_quads() < floor_inner)
-      continue;
+    strict_stats[task - 1] = start->search->stats();
+    if (start->search->paired_quads() >= floor_paired && start->search->internally_paired_quads() >= floor_inner)
+      strict[task - 1] = std::move(start);
+  });
+  add_stats(first->search->stats(), {});
+  for (const GlobalPairingStats& start_stats : strict_stats) add_stats(start_stats, {});
+  // In their order: the best one that does better than the first start's is kept
+  // (options.anneal_every_start: every one).
+  std::unique_ptr<Start> other;
+  std::vector<std::unique_ptr<Start>> others;
+  for (std::unique_ptr<Start>& start : strict) {
+    if (!start) continue;
     if (options.anneal_every_start)
       others.push_back(std::move(start));
     else if (start->search->better_than(*first->search) && (!other || start->search->better_than(*other->search)))
       other = std::move(start);
   }
+  strict.clear();
   if (other) others.push_back(std::move(other));
-  // All anneal, the first start exactly as it would alone: the result is never below that.
-  const auto anneal = [&](Start& start) {
-    const GlobalPairingStats before = start.search->stats();
+  // All anneal (concurrently), the first start exactly as it would alone: the result is never
+  // below that. Then compared in order.
+  std::vector<GlobalPairingStats> before(1 + others.size());
+  run_tasks(1 + others.size(), threads, [&](std::size_t task, std::size_t) {
+    Start& start = task == 0 ? *first : *others[task - 1];
+    before[task] = start.search->stats();
     start.search->anneal_and_descend(options);
-    add_stats(start.search->stats(), before);
-  };
-  anneal(*first);
-  for (std::unique_ptr<Start>& start : others) {
-    anneal(*start);
-    if (start->search->better_than(*first->search)) first.swap(start);
+  });
+  add_stats(first->search->stats(), before[0]);
+  for (std::size_t i = 0; i < others.size(); ++i) {
+    add_stats(others[i]->search->stats(), before[i + 1]);
+    if (others[i]->search->better_than(*first->search)) first.swap(others[i]);
   }
   up = std::move(first->up);
   return stats;

@@ -31,6 +31,9 @@ struct GlobalPairingOptions {
   // alone); lost quads at seed 1 / 7 hand 272 -> 267, skull 428 -> 419, horse seed 7 478 -> 468,
   // for up to 4 annealings instead of 2 where other starts qualify (docs/performance.md).
   bool anneal_every_start = false;
+  // Threads for the starts' strict searches and annealings (0: the hardware's). Each start is
+  // searched alone and the results are compared in a fixed order: the result does not depend on it.
+  std::size_t threads = 0;
 };
 
 // Improves `up`, a pairing of `mesh`, in place. A move replaces the pairing on a region: by that
