@@ -46,6 +46,7 @@ constexpr std::size_t seeds_per_ball = 4;            // bow ties beside a ball t
 constexpr int annealing_max_radius = 4;              // annealing balls have a random radius 1..4
 constexpr double annealing_start_temperature = 1.5;  // in quads: a loss of 1 is taken with p = 0.51 at first
 constexpr std::size_t max_strip = 256;               // quads of a strip walked for a shift
+constexpr std::size_t annealing_phases = 8;          // anneal_in_parts: the cuts between parts move 7 times
 
 // Which corner of face f (paired, with canonical halfedge h) is its upper opposite-edge corner.
 template <class M>
@@ -249,7 +250,15 @@ class GlobalPairing {
     if (options.annealing_moves_per_quad == 0) return;
     std::size_t quads = 0;
     for (char q : is_quad_) quads += q ? 1 : 0;
-    anneal(std::min(options.annealing_max_moves, options.annealing_moves_per_quad * quads), options.seed);
+    const std::size_t moves = std::min(options.annealing_max_moves, options.annealing_moves_per_quad * quads);
+    const std::size_t parts =
+        options.annealing_parts <= 1 || options.annealing_quads_per_part == 0
+            ? 1
+            : std::clamp<std::size_t>(quads / options.annealing_quads_per_part, 1, options.annealing_parts);
+    if (parts > 1)
+      anneal_in_parts(moves, parts, options.seed, thread_count(options.threads));
+    else
+      anneal({.total = moves, .first = 0, .span = moves, .moves = moves, .seed = options.seed});
     descend();
     // Whole runs of a strip shifted, once: in every pass they changed the search's path without
     // doing better, at the end they still find a little (docs/performance.md). The other moves
@@ -369,16 +378,20 @@ class GlobalPairing {
   // The region: faces with their partners, so that unpairing it leaves no half bow tie behind.
   void add_to_region(Face f) {
     if (f == Face() || in_region_[f.idx()] || !is_quad_[f.idx()]) return;
-    in_region_[f.idx()] = 1;
-    region_.push_back(f);
     if (!paired(f)) {
+      in_region_[f.idx()] = 1;
+      region_.push_back(f);
       open_[f.idx()] = 1;
       return;
     }
-    open_[f.idx()] = 0;
-    // The partner, whose own partner is f (so no deeper).
+    // The partner, whose own partner is f (so no deeper). Both or neither: in a part of the
+    // annealing (anneal_in_parts) a partner outside the part is not a quad there.
     const Face p = partner(f);
-    if (in_region_[p.idx()] || !is_quad_[p.idx()]) return;
+    if (!is_quad_[p.idx()]) return;
+    in_region_[f.idx()] = 1;
+    region_.push_back(f);
+    open_[f.idx()] = 0;
+    if (in_region_[p.idx()]) return;
     in_region_[p.idx()] = 1;
     open_[p.idx()] = 0;
     region_.push_back(p);
@@ -736,22 +749,37 @@ class GlobalPairing {
   // quads are always taken (so seams can drift until they meet and cancel), worse ones with
   // probability exp(delta / T), T falling linearly to 0. Paired quads never drop below the start.
   // The best pairing met is kept: an undo log leads back to it from the current one.
-  void anneal(std::size_t moves, std::uint64_t seed) {
-    if (moves == 0) return;
-    std::mt19937_64 rng(seed);
+  // Which moves of the whole annealing a run makes, and where (one run: all of them, everywhere).
+  struct AnnealingRun {
+    std::size_t total = 0;            // the whole annealing's moves: the temperature falls over these
+    std::size_t first = 0, span = 0;  // the run stands for moves first .. first + span of them
+    std::size_t moves = 0;            // in this many moves of its own
+    std::uint64_t seed = 1;
+    const std::vector<Face>* centres = nullptr;  // where balls are centred (null: any face)
+    long paired_slack = 0;                       // paired quads may fall this far below the run's start
+    bool end_at_best = true;  // else it ends where it is, with the way back to its best in undo_to_best_
+  };
+  void anneal(const AnnealingRun& run) {
+    const std::size_t moves = run.moves;
+    best_gain_ = {};
+    undo_to_best_.clear();
+    if (moves == 0 || (run.centres && run.centres->empty())) return;
+    std::mt19937_64 rng(run.seed);
     const std::size_t faces = surface_.number_of_faces();
     long paired_total = 0, inner_total = 0;
     for (Face f : surface_.faces()) paired_total += paired(f) ? 1 : 0;
     inner_total = internally_paired_quads();
-    const long paired_floor = paired_total;
+    const long paired_floor = paired_total - run.paired_slack;
     long best_inner = inner_total, best_paired = paired_total;
     std::vector<std::pair<Face, Halfedge>> undo;  // changes since the best pairing, in order
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (std::size_t k = 0; k < moves; ++k) {
-      const double temperature = annealing_start_temperature * double(moves - k) / double(moves);
+      const std::size_t at = run.first + (run.span == moves ? k : k * run.span / moves);
+      const double temperature = annealing_start_temperature * double(run.total - at) / double(run.total);
       Face center;
       for (int t = 0; t < 8 && center == Face(); ++t) {
-        const Face f(static_cast<Mesh::size_type>(rng() % faces));
+        const Face f = run.centres ? (*run.centres)[rng() % run.centres->size()]
+                                   : Face(static_cast<Mesh::size_type>(rng() % faces));
         if (lost(f)) center = f;
       }
       if (center == Face()) continue;
@@ -760,13 +788,15 @@ class GlobalPairing {
         Halfedge k = mesh_.halfedge(center);
         for (std::uint64_t n = rng() % 5; n > 0; --n) k = mesh_.next(k);
         const Face f = rng() % 5 == 0 || neighbour(k) == Face() ? center : neighbour(k);
-        if (!paired(f)) continue;
+        if (!paired(f) || !is_quad_[f.idx()] || !is_quad_[partner(f).idx()]) continue;
         const bool upwards = rng() % 2 == 0;
         std::vector<Halfedge>& run = turned_;
         run.assign(1, up_[f.idx()]);
         for (std::uint64_t n = rng() % 6; n > 0; --n) {
           const Halfedge next = upwards ? step_up(mesh_, run.back()) : step_down(mesh_, run.back());
-          if (!present(next) || up_[mesh_.face(next).idx()] != next) break;
+          if (!present(next) || up_[mesh_.face(next).idx()] != next || !is_quad_[mesh_.face(next).idx()] ||
+              !is_quad_[mesh_.face(mesh_.opposite(next)).idx()])
+            break;
           run.push_back(next);
         }
         for (Halfedge h : run) add_to_region(mesh_.face(h));
@@ -793,10 +823,154 @@ class GlobalPairing {
       consider(temperature, rng, unit, paired_total, inner_total, paired_floor, best_inner, best_paired, undo);
       clear_region();
     }
+    if (!run.end_at_best) {
+      best_gain_ = {best_paired - paired_total, best_inner - inner_total};
+      undo_to_best_ = std::move(undo);
+      return;
+    }
     for (auto it = undo.rbegin(); it != undo.rend(); ++it) set_up(it->first, it->second);
     ++move_;
     for (const auto& [f, h] : undo) changed_at_[f.idx()] = move_;
     count_all_credits();
+  }
+
+  // The annealing in `parts` parts side by side, in annealing_phases phases (docs/method.md, "The
+  // annealing in parts"). The quads are cut into parts by their order along the longest side of
+  // the bounding box; a quad is annealed in a phase only when every face at its corners is of its
+  // part, so that no move of one part changes or reads a face or a credit that another part's
+  // moves change, and the counts are the sum of the parts'. Each part anneals its own copy of the
+  // pairing with a random stream of its own (from the seed, the phase and the part), over its
+  // share of the phase's moves and temperatures; the copies' quads are then taken back, and the
+  // phase's best (every part at the best it met) is kept if it beats the best so far. The cuts
+  // move by a share of a part every phase, so that every quad is annealed. What comes out depends
+  // on the mesh, the seed and `parts`, not on the threads. Off by default: it loses quads
+  // (docs/performance.md, "Time targets, sixth pass").
+  void anneal_in_parts(std::size_t moves, std::size_t parts, std::uint64_t seed, std::size_t threads) {
+    const std::size_t faces = surface_.number_of_faces();
+    if (moves == 0 || faces == 0) return;
+    std::vector<std::size_t> rank(faces);
+    {
+      CGAL::Bbox_3 box;
+      for (Vertex v : surface_.vertices()) box += surface_.point(v).bbox();
+      int axis = 0;
+      for (int a = 1; a < 3; ++a)
+        if (box.max(a) - box.min(a) > box.max(axis) - box.min(axis)) axis = a;
+      std::vector<double> along(faces, 0.0);
+      for (Face f : surface_.faces()) {
+        double sum = 0;
+        int corners = 0;
+        for (Vertex v : surface_.vertices_around_face(surface_.halfedge(f))) {
+          sum += surface_.point(v)[axis];
+          ++corners;
+        }
+        along[f.idx()] = sum / corners;
+      }
+      std::vector<std::size_t> order(faces);
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return along[a] < along[b]; });
+      for (std::size_t i = 0; i < faces; ++i) rank[order[i]] = i;
+    }
+    struct Part {
+      BowTieUp up;
+      std::unique_ptr<GlobalPairing> search;
+      std::vector<Face> centres;  // its quads this phase
+    };
+    std::vector<Part> part(parts);
+    std::vector<long> label(faces), corner_label(surface_.number_of_vertices());
+    const long paired_floor = paired_quads();
+    long best_inner = internally_paired_quads(), best_paired = paired_floor;
+    BowTieUp best_state;  // the best met, once better than the start
+    for (std::size_t phase = 0; phase < annealing_phases; ++phase) {
+      const std::size_t shift = phase * faces / (parts * annealing_phases);
+      for (std::size_t f = 0; f < faces; ++f) label[f] = long((rank[f] + shift) % faces * parts / faces);
+      std::fill(corner_label.begin(), corner_label.end(), -1);  // -2: faces of two parts there
+      for (Face f : surface_.faces())
+        for (Vertex v : surface_.vertices_around_face(surface_.halfedge(f))) {
+          long& at = corner_label[v.idx()];
+          at = at == -1 || at == label[f.idx()] ? label[f.idx()] : -2;
+        }
+      std::size_t annealed = 0;
+      for (Part& p : part) p.centres.clear();
+      for (Face f : surface_.faces()) {
+        if (!is_quad_[f.idx()]) continue;
+        bool inside = true;
+        for (const Vertex v : quad_sides(corners_of_quad_, f)) inside = inside && corner_label[v.idx()] >= 0;
+        if (!inside) continue;
+        part[std::size_t(label[f.idx()])].centres.push_back(f);
+        ++annealed;
+      }
+      const std::size_t first = moves * phase / annealing_phases, span = moves * (phase + 1) / annealing_phases - first;
+      const long slack = paired_quads() - paired_floor;
+      run_tasks(parts, threads, [&](std::size_t index, std::size_t) {
+        Part& p = part[index];
+        if (p.centres.empty()) return;
+        p.up = up_;
+        if (!p.search) p.search = std::make_unique<GlobalPairing>(surface_, p.up);
+        p.search->take_part(p.centres);
+        const std::uint64_t stream = mixed(seed ^ mixed(1 + phase * parts + index));
+        p.search->anneal({.total = moves,
+                          .first = first,
+                          .span = span,
+                          .moves = span * p.centres.size() / annealed,
+                          .seed = stream,
+                          .centres = &p.centres,
+                          .paired_slack = long(std::size_t(slack) * p.centres.size() / annealed),
+                          .end_at_best = false});
+      });
+      ++move_;
+      for (const Part& p : part)
+        for (Face f : p.centres)
+          if (p.up[f.idx()] != up_[f.idx()]) {
+            set_up(f, p.up[f.idx()]);
+            changed_at_[f.idx()] = move_;
+          }
+      count_all_credits();
+      // The best of the phase: each part at its best (the parts' counts add up).
+      long inner = internally_paired_quads(), paired = paired_quads();
+      for (const Part& p : part)
+        if (p.search && !p.centres.empty()) {
+          inner += p.search->best_gain_.internally_paired;
+          paired += p.search->best_gain_.paired;
+        }
+      if (inner > best_inner || (inner == best_inner && paired > best_paired)) {
+        best_inner = inner;
+        best_paired = paired;
+        best_state = up_;
+        for (const Part& p : part)
+          if (p.search && !p.centres.empty())
+            for (auto it = p.search->undo_to_best_.rbegin(); it != p.search->undo_to_best_.rend(); ++it)
+              best_state[it->first.idx()] = it->second;
+      }
+    }
+    if (!best_state.empty() && (best_inner > internally_paired_quads() ||
+                                (best_inner == internally_paired_quads() && best_paired > paired_quads()))) {
+      ++move_;
+      for (Face f : surface_.faces())
+        if (up_[f.idx()] != best_state[f.idx()]) {
+          set_up(f, best_state[f.idx()]);
+          changed_at_[f.idx()] = move_;
+        }
+      count_all_credits();
+    }
+    for (const Part& p : part)
+      if (p.search) {
+        stats_.tried_moves += p.search->stats_.tried_moves;
+        stats_.accepted_moves += p.search->stats_.accepted_moves;
+      }
+  }
+  // Makes this search (a copy of the pairing) one part of anneal_in_parts: its pairing is taken
+  // again, and only the quads of `quads` count as quads.
+  void take_part(const std::vector<Face>& quads) {
+    for (Face f : surface_.faces()) code_[f.idx()] = code_of(f, up_[f.idx()]);
+    count_all_credits();
+    std::fill(is_quad_.begin(), is_quad_.end(), 0);
+    for (Face f : quads) is_quad_[f.idx()] = 1;
+  }
+  static std::uint64_t mixed(std::uint64_t x) {  // splitmix64's finaliser
+    x += 0x9e3779b97f4a7c15u;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9u;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
+    return x ^ (x >> 31);
   }
 
   // The annealing's acceptance of the region's new pairing (else `saved_` is put back).
@@ -948,6 +1122,8 @@ class GlobalPairing {
   std::vector<std::pair<Vertex, unsigned char>> recounted_;  // credits a move changed, until it is kept
   std::vector<std::size_t> changed_at_, tried_at_;           // move counter when a face changed / a ball was tried
   std::size_t move_ = 0;
+  Change best_gain_;  // anneal() without end_at_best: how much better its best was than where it ended
+  std::vector<std::pair<Face, Halfedge>> undo_to_best_;
   std::vector<Face> strip_, back_;  // walk_strip's strip, and one side of it while walking
   std::vector<Halfedge> crossing_, back_entered_, new_pairs_;
   std::vector<unsigned> strip_seen_;  // per face, strip_stamp_ when walk_strip met it

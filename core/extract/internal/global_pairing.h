@@ -34,6 +34,13 @@ struct GlobalPairingOptions {
   // Threads for the starts' strict searches and annealings (0: the hardware's). Each start is
   // searched alone and the results are compared in a fixed order: the result does not depend on it.
   std::size_t threads = 0;
+  // The annealing in parts side by side, on the threads: quads / annealing_quads_per_part parts,
+  // at most annealing_parts (0 or 1: the annealing as a whole). The parts depend on the mesh
+  // alone, not on the threads. Off: 4 parts lose 2 % more quads on horse split once (9,592 quads)
+  // and 2 parts 14 % on bunny_quadriflow, for about half the annealing's wall time on 2 cores
+  // (docs/performance.md, "Time targets, sixth pass").
+  std::size_t annealing_parts = 1;
+  std::size_t annealing_quads_per_part = 2000;
 };
 
 // Improves `up`, a pairing of `mesh`, in place. A move replaces the pairing on a region: by that
