@@ -260,8 +260,9 @@ Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options) {
       options.method == PairingMethod::global && face_count > 0 && best.internally_paired_quads < best.quads;
   BowTieUp improved;
   internal::GlobalPairingStats stats;
+  // (The global pairing, the longer task, on the calling thread.)
   internal::run_tasks(improve ? 2 : 1, threads, [&](std::size_t task, std::size_t) {
-    if (task == 0) {
+    if (task == 1 || !improve) {
       best.internally_paired_upper_bound = internal::internally_paired_upper_bound(quads, best_up);
       return;
     }

@@ -53,6 +53,27 @@ std::pair<std::size_t, std::size_t> paired_and_internally_paired(const Mesh& qua
   return {paired, inner};
 }
 
+// The pairing a search leaves, as the global pairing takes it.
+internal::BowTieUp pairing_of(const Mesh& quads, const PairingOptions& options) {
+  const Pairing pairing = find_bow_tie_pairing(quads, options);
+  internal::BowTieUp up(quads.number_of_faces());
+  for (Face f : quads.faces()) up[f.idx()] = pairing.up(f);
+  return up;
+}
+
+// Single greedy restarts of seeds 1 .. count, as proposals for the global pairing.
+std::vector<internal::BowTieUp> single_greedy_restarts(const Mesh& quads, std::uint64_t count) {
+  std::vector<internal::BowTieUp> proposals;
+  for (std::uint64_t seed = 1; seed <= count; ++seed) {
+    PairingOptions options;
+    options.method = PairingMethod::greedy;
+    options.restarts = 1;
+    options.seed = seed;
+    proposals.push_back(pairing_of(quads, options));
+  }
+  return proposals;
+}
+
 // The paper's Table 2 stays as it was: goblet 896 / 896 / 896, vase 2784 / 2784 / 2752, and on
 // the vase the bound shows that 2752 is the best any pairing can do.
 TEST(GlobalPairing, goblet_and_vase_keep_the_papers_counts) {
@@ -236,9 +257,7 @@ TEST(GlobalPairingAnnealing, never_below_the_strict_search_and_deterministic) {
   Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string());
   PairingOptions greedy_options;
   greedy_options.method = PairingMethod::greedy;
-  const Pairing greedy = find_bow_tie_pairing(quads, greedy_options);
-  internal::BowTieUp start(quads.number_of_faces());
-  for (Face f : quads.faces()) start[f.idx()] = greedy.up(f);
+  const internal::BowTieUp start = pairing_of(quads, greedy_options);
   const auto improved = [&](std::size_t moves_per_quad, std::uint64_t seed) {
     internal::BowTieUp up = start;
     internal::improve_pairing_globally(quads, up, {}, {.seed = seed, .annealing_moves_per_quad = moves_per_quad});
@@ -269,16 +288,7 @@ TEST(GlobalPairingStarts, never_below_one_start_and_deterministic) {
     return std::pair{inner, paired};
   };
   // Single greedy restarts as proposals; the start is the one with the most paired quads.
-  std::vector<internal::BowTieUp> proposals;
-  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
-    PairingOptions options;
-    options.method = PairingMethod::greedy;
-    options.restarts = 1;
-    options.seed = seed;
-    const Pairing greedy = find_bow_tie_pairing(quads, options);
-    proposals.emplace_back(quads.number_of_faces());
-    for (Face f : quads.faces()) proposals.back()[f.idx()] = greedy.up(f);
-  }
+  const std::vector<internal::BowTieUp> proposals = single_greedy_restarts(quads, 16);
   std::size_t first = 0;
   for (std::size_t i = 1; i < proposals.size(); ++i)
     if (counts(proposals[i]).second > counts(proposals[first]).second) first = i;
@@ -320,6 +330,68 @@ TEST(GlobalPairingStarts, never_below_one_start_and_deterministic) {
                                 << b.second;
     EXPECT_EQ(every, improved(4, seed, true));
   }
+}
+
+// The global pairing on several threads (GlobalPairingOptions::threads; the extraction on threads:
+// test_pairing_threads.cpp). Every start annealed at once (anneal_every_start: up to four annealings
+// run side by side), on the hand, where other starts qualify: the same pairing and the same moves.
+TEST(GlobalPairingThreads, every_start_annealed_side_by_side_gives_the_same_pairing) {
+  AUXMESH_SHARED_FILE_OR_SKIP(file, "hand_lowres_quadriflow.obj");
+  const Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string());
+  const std::vector<internal::BowTieUp> proposals = single_greedy_restarts(quads, 16);
+  const auto improved = [&](std::size_t threads, internal::GlobalPairingStats& stats) {
+    internal::BowTieUp up = proposals.front();
+    stats = internal::improve_pairing_globally(
+        quads, up, proposals, {.annealing_moves_per_quad = 2, .anneal_every_start = true, .threads = threads});
+    return up;
+  };
+  internal::GlobalPairingStats one_stats, stats, alone_stats;
+  const internal::BowTieUp one = improved(1, one_stats);
+  internal::BowTieUp alone = proposals.front();
+  alone_stats =
+      internal::improve_pairing_globally(quads, alone, proposals, {.annealing_moves_per_quad = 2, .starts = 1});
+  EXPECT_GT(one_stats.tried_moves, 2 * alone_stats.tried_moves) << "the test needs several starts annealed";
+  for (std::size_t threads : {2u, 4u}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    EXPECT_EQ(improved(threads, stats), one);
+    EXPECT_EQ(stats.tried_moves, one_stats.tried_moves);
+    EXPECT_EQ(stats.accepted_moves, one_stats.accepted_moves);
+    EXPECT_EQ(stats.passes, one_stats.passes);
+  }
+}
+
+// The annealing in parts (GlobalPairingOptions::annealing_parts, off by default): four parts of
+// the horse's 2,398 quads anneal side by side; the same pairing and moves on 1, 2 and 4 threads,
+// never below the strict search's counts.
+TEST(GlobalPairingThreads, annealing_in_parts_gives_the_same_pairing_on_1_2_and_4_threads) {
+  AUXMESH_SHARED_FILE_OR_SKIP(file, "horse_quad.obj");
+  const Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string());
+  PairingOptions greedy_options;
+  greedy_options.method = PairingMethod::greedy;
+  const internal::BowTieUp start = pairing_of(quads, greedy_options);
+  const auto improved = [&](std::size_t parts, std::size_t threads, internal::GlobalPairingStats& stats) {
+    internal::BowTieUp up = start;
+    stats = internal::improve_pairing_globally(quads, up, {},
+                                               {.annealing_moves_per_quad = parts == 0 ? 0u : 10u,
+                                                .threads = threads,
+                                                .annealing_parts = parts,
+                                                .annealing_quads_per_part = 500});
+    return up;
+  };
+  const auto counts = [&](const internal::BowTieUp& up) { return paired_and_internally_paired(quads, up); };
+  internal::GlobalPairingStats strict_stats, one_stats, stats;
+  const auto strict = counts(improved(0, 1, strict_stats));
+  const internal::BowTieUp one = improved(4, 1, one_stats);
+  EXPECT_GE(counts(one).first, strict.first);
+  EXPECT_GE(counts(one).second, strict.second);
+  for (std::size_t threads : {2u, 4u}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    EXPECT_EQ(improved(4, threads, stats), one);
+    EXPECT_EQ(stats.tried_moves, one_stats.tried_moves);
+    EXPECT_EQ(stats.accepted_moves, one_stats.accepted_moves);
+  }
+  internal::GlobalPairingStats whole_stats;
+  EXPECT_NE(improved(1, 1, whole_stats), one) << "four parts should anneal otherwise than one";
 }
 
 // The improvement measured on the manifest's quad meshes (docs/performance.md, default seed):

@@ -1,10 +1,8 @@
-// The pairing on several threads (PairingOptions::threads, GlobalPairingOptions::threads): the
-// same pairing, counts and bow tie mesh, byte for byte, with 1, 2 and 4 threads, on generated
-// meshes and on every quad and quad-dominant mesh of ../shared/data. The result may depend only
-// on the mesh, the options and the seed.
+// The pairing on several threads (PairingOptions::threads): the same pairing, counts and bow tie
+// mesh, byte for byte, with 1, 2 and 4 threads, on generated meshes and on every quad and
+// quad-dominant mesh of ../shared/data. The result may depend only on the mesh, the options and
+// the seed. (The global pairing's own threads: GlobalPairingThreads in test_global_pairing.cpp.)
 #include "core/extract/extract_bow_ties.h"
-#include "core/extract/internal/bow_tie_corners.h"
-#include "core/extract/internal/global_pairing.h"
 
 #include "core/mesh/mesh_check.h"
 #include "io/read_mesh.h"
@@ -15,8 +13,6 @@
 #include <gtest/gtest.h>
 
 #include <string>
-#include <utility>
-#include <vector>
 
 namespace auxmesh {
 namespace {
@@ -78,84 +74,6 @@ TEST(PairingThreads, generated_meshes_give_the_same_pairing_and_bow_tie_mesh_on_
     const Pairing three = find_bow_tie_pairing(quads, options);
     for (Face f : quads.faces()) ASSERT_EQ(one.up(f), three.up(f)) << "face " << f.idx();
   }
-}
-
-// Every start of the global pairing annealed at once (anneal_every_start: up to four annealings
-// run side by side), on the hand, where other starts qualify: the same pairing and the same moves.
-TEST(PairingThreads, every_start_annealed_side_by_side_gives_the_same_pairing) {
-  AUXMESH_SHARED_FILE_OR_SKIP(file, "hand_lowres_quadriflow.obj");
-  const Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string());
-  std::vector<internal::BowTieUp> proposals;
-  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
-    PairingOptions options;
-    options.method = PairingMethod::greedy;
-    options.restarts = 1;
-    options.seed = seed;
-    const Pairing greedy = find_bow_tie_pairing(quads, options);
-    proposals.emplace_back(quads.number_of_faces());
-    for (Face f : quads.faces()) proposals.back()[f.idx()] = greedy.up(f);
-  }
-  const auto improved = [&](std::size_t threads, internal::GlobalPairingStats& stats) {
-    internal::BowTieUp up = proposals.front();
-    stats = internal::improve_pairing_globally(
-        quads, up, proposals, {.annealing_moves_per_quad = 2, .anneal_every_start = true, .threads = threads});
-    return up;
-  };
-  internal::GlobalPairingStats one_stats, stats, alone_stats;
-  const internal::BowTieUp one = improved(1, one_stats);
-  internal::BowTieUp alone = proposals.front();
-  alone_stats =
-      internal::improve_pairing_globally(quads, alone, proposals, {.annealing_moves_per_quad = 2, .starts = 1});
-  EXPECT_GT(one_stats.tried_moves, 2 * alone_stats.tried_moves) << "the test needs several starts annealed";
-  for (std::size_t threads : {2u, 4u}) {
-    SCOPED_TRACE(std::to_string(threads) + " threads");
-    EXPECT_EQ(improved(threads, stats), one);
-    EXPECT_EQ(stats.tried_moves, one_stats.tried_moves);
-    EXPECT_EQ(stats.accepted_moves, one_stats.accepted_moves);
-    EXPECT_EQ(stats.passes, one_stats.passes);
-  }
-}
-
-// The annealing in parts (GlobalPairingOptions::annealing_parts, off by default): four parts of
-// the horse's 2,398 quads anneal side by side; the same pairing and moves on 1, 2 and 4 threads,
-// never below the strict search's counts.
-TEST(PairingThreads, annealing_in_parts_gives_the_same_pairing_on_1_2_and_4_threads) {
-  AUXMESH_SHARED_FILE_OR_SKIP(file, "horse_quad.obj");
-  const Mesh quads = build_checked_mesh(read_polygon_soup(file), file.string());
-  PairingOptions greedy_options;
-  greedy_options.method = PairingMethod::greedy;
-  const Pairing greedy = find_bow_tie_pairing(quads, greedy_options);
-  internal::BowTieUp start(quads.number_of_faces());
-  for (Face f : quads.faces()) start[f.idx()] = greedy.up(f);
-  const auto improved = [&](std::size_t parts, std::size_t threads, internal::GlobalPairingStats& stats) {
-    internal::BowTieUp up = start;
-    stats = internal::improve_pairing_globally(quads, up, {},
-                                               {.annealing_moves_per_quad = parts == 0 ? 0u : 10u,
-                                                .threads = threads,
-                                                .annealing_parts = parts,
-                                                .annealing_quads_per_part = 500});
-    return up;
-  };
-  const auto counts = [&](const internal::BowTieUp& up) {
-    std::size_t paired = 0, inner = 0;
-    for (Face f : quads.faces()) paired += up[f.idx()] != Halfedge() ? 1 : 0;
-    for (const auto& site : internal::find_internal_bow_tie_sites(quads, up))
-      for (Face f : site.below) inner += f != Face() ? 1 : 0;
-    return std::pair{paired, inner};
-  };
-  internal::GlobalPairingStats strict_stats, one_stats, stats;
-  const auto strict = counts(improved(0, 1, strict_stats));
-  const internal::BowTieUp one = improved(4, 1, one_stats);
-  EXPECT_GE(counts(one).first, strict.first);
-  EXPECT_GE(counts(one).second, strict.second);
-  for (std::size_t threads : {2u, 4u}) {
-    SCOPED_TRACE(std::to_string(threads) + " threads");
-    EXPECT_EQ(improved(4, threads, stats), one);
-    EXPECT_EQ(stats.tried_moves, one_stats.tried_moves);
-    EXPECT_EQ(stats.accepted_moves, one_stats.accepted_moves);
-  }
-  internal::GlobalPairingStats whole_stats;
-  EXPECT_NE(improved(1, 1, whole_stats), one) << "four parts should anneal otherwise than one";
 }
 
 class PairingThreadsSharedMesh : public ::testing::TestWithParam<std::string> {};
