@@ -65,6 +65,7 @@ struct LatticeCommand {
   bool width_given = false, thickness_given = false;
   bool single_wall = false;
   bool keep_corners = false;
+  bool close_colliding_faces = false;
 
   // --nozzle: struts of whole extrusion lines (two when no size is given); --printer or --nozzle:
   // struts the printer cannot make are refused before anything is built.
@@ -116,6 +117,7 @@ struct LatticeCommand {
     check_size_and_scale(size, scale);
     if (beams && lowercase_extension(output) != ".3mf") throw InvalidInputError("--beams needs a .3mf output");
     lattice.narrow_faces = narrow == "clamp" ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
+    lattice.deepen_colliding_holes = !close_colliding_faces;
     if (isatty(STDERR_FILENO))
       lattice.progress = [](const std::string& stage) { std::cerr << "  ... " << stage << "\n"; };
 
@@ -450,6 +452,8 @@ void add_lattice(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--keep-corners", command->keep_corners,
                 "keep the bow tie corners where the attractions put them (no corner moved to open a narrow face)");
+  sub->add_flag("--close-colliding-faces", command->close_colliding_faces,
+                "close a face whose hole walls collide at once (no smaller, deeper inset hole tried first)");
   add_extract_options(*sub, command->extract);
   add_triangle_options(*sub, command->triangles);
   sub->add_option("--material", command->material,

@@ -29,6 +29,13 @@ using Clock = std::chrono::steady_clock;
 
 // Insets tried, as fractions of strut_width/2, before a narrow face is filled (clamp policy).
 constexpr double clamp_steps[] = {0.75, 0.5, 0.35, 0.25};
+// Deeper insets tried, as fractions of strut_width/2, before a face whose hole collides is filled
+// (its walls then stand further from its edges, its struts get wider); the last one tried is the
+// deepest at which the hole still leaves room for a strut-wide circle (deepest_printable_scale).
+constexpr double deeper_steps[] = {1.5, 2, 3};
+// That deepest scale, found by bisection between the face's scale and the last step to this
+// fraction of strut_width/2; a last step closer than this to the one before it is not tried.
+constexpr double deepest_scale_tolerance = 1.0 / 8;
 // Largest lattice area, in units of alpha^2, handed to the alpha wrap (minutes: 2.54e5 cells took
 // 190 s here, the remeshed Spot control mesh at 200 mm); beyond it the lattice is refused.
 constexpr double max_wrap_cells = 4e5;
@@ -171,9 +178,51 @@ class LatticeBuilder {
     }
   }
 
-  // Escalates what made each colliding triangle: the band or wall of an open face closes the
-  // face (an open border loop turns flush); a cap or a flush wall thins its side (top, bottom,
-  // or both for walls) at the triangle's nodes. False when nothing could change any more.
+  // A hole is printable at `scale` when it opens there (its band tiles the face) and leaves room
+  // for a strut-wide circle: the face still opens at an inset one strut_width/2 deeper (the
+  // corners' inset is linear in the depth, so that is the hole itself inset by strut_width/2). A
+  // hole narrower than a strut closes in print (FDM extrusions bridge it, SLA resin fills it).
+  bool hole_printable_at(std::size_t r, double scale) const {
+    const double half = options_.strut_width / 2;
+    return check_face_inset(mesh_, frame_, r, scale * half).fits &&
+           check_face_inset(mesh_, frame_, r, (scale + 1) * half).fits;
+  }
+
+  // The deepest scale up to the last of deeper_steps at which face r's hole is printable, when it
+  // is printable at `from` (bisection, to within deepest_scale_tolerance); `from` otherwise.
+  double deepest_printable_scale(std::size_t r, double from) const {
+    double lo = from, hi = std::end(deeper_steps)[-1];
+    if (!hole_printable_at(r, lo)) return from;
+    if (hole_printable_at(r, hi)) return hi;
+    while (hi - lo > deepest_scale_tolerance / 2) {
+      const double mid = (lo + hi) / 2;
+      (hole_printable_at(r, mid) ? lo : hi) = mid;
+    }
+    return lo;
+  }
+
+  // The next inset scale for face r, whose hole collided at its present scale: the first of
+  // deeper_steps above it at which the hole is printable, else the deepest printable scale below
+  // the first step where it is not (when deeper by at least the tolerance); nullopt when no
+  // deeper hole is printable: the face is closed. A face's scale only grows, each time by at
+  // least the tolerance and at most to the last step, so it is deepened a bounded number of
+  // times. Faces whose hole was clamped (scale below 1) are not deepened: their hole does not
+  // open at the full inset.
+  std::optional<double> deeper_scale(std::size_t r) const {
+    const double now = parameters_.inset_scale[r];
+    if (!options_.deepen_colliding_holes || now < 1) return std::nullopt;
+    const double* next = std::upper_bound(std::begin(deeper_steps), std::end(deeper_steps), now);
+    if (next == std::end(deeper_steps)) return std::nullopt;
+    if (hole_printable_at(r, *next)) return *next;
+    const double deepest = deepest_printable_scale(r, now);
+    if (deepest - now >= deepest_scale_tolerance) return deepest;
+    return std::nullopt;
+  }
+
+  // Escalates what made each colliding triangle: the band or wall of an open face insets the
+  // face's hole deeper while it stays printable (deeper_scale), then closes the face (an open
+  // border loop turns flush); a cap or a flush wall thins its side (top, bottom, or both for
+  // walls) at the triangle's nodes. False when nothing could change any more.
   bool repair_collisions(const Construction& construction, const std::vector<std::pair<Face, Face>>& pairs) {
     std::set<std::uint32_t> closing;
     std::set<std::pair<Vertex, bool>> thinning;  // (node, top side?)
@@ -196,6 +245,14 @@ class LatticeBuilder {
     bool changed = false;
     for (std::uint32_t r : closing) {
       const bool border = frame_.rings[r].is_border;
+      if (!border)
+        if (const std::optional<double> deeper = deeper_scale(r)) {
+          parameters_.inset_scale[r] = *deeper;
+          deepened_.insert(r);
+          changed = true;
+          continue;
+        }
+      deepened_.erase(r);
       parameters_.state[r] = border ? RingState::flush : RingState::filled;
       ++(border ? flushed_borders_ : filled_colliding_);
       changed = true;
@@ -211,6 +268,16 @@ class LatticeBuilder {
   }
 
   void add_collision_repairs(std::vector<Repair>& repairs) const {
+    if (!deepened_.empty()) {
+      double deepest = 1;
+      for (std::uint32_t r : deepened_) deepest = std::max(deepest, parameters_.inset_scale[r]);
+      repairs.push_back({RepairAction::deepened_holes, deepened_.size(),
+                         "warning: the hole walls or bands of these faces intersected other parts of the lattice: "
+                         "their holes were inset deeper, up to " +
+                             format_fraction(deepest) +
+                             " times strut_width/2 (wider struts around them), each still at least a strut width "
+                             "across"});
+    }
     add_repair(repairs, RepairAction::filled_colliding_faces, filled_colliding_,
                "their hole walls or bands intersected other parts of the lattice (sharp fold, short "
                "edge or thin part): the faces were closed");
@@ -381,6 +448,7 @@ class LatticeBuilder {
   Parameters parameters_;
   std::size_t filled_colliding_ = 0, flushed_borders_ = 0;
   std::set<Vertex> thinned_;
+  std::set<std::uint32_t> deepened_;  // faces open with a hole inset deeper than at the start
 };
 
 }  // namespace

@@ -26,6 +26,10 @@ struct LatticeOptions {
   double strut_width = 0.8;      // mm, in the surface
   double strut_thickness = 0.8;  // mm, along the surface normal
   NarrowFacePolicy narrow_faces = NarrowFacePolicy::fill;
+  // A face whose hole walls or bands collide first gets a smaller hole, inset deeper (wider struts
+  // around it, the hole still at least a strut width across), and is closed only when that does
+  // not help; false: closed at once.
+  bool deepen_colliding_holes = true;
   int max_repair_rounds = 6;                         // exact check + local repair rounds before the last resort
   bool allow_autorefine = true;                      // then the union of what still collides: CGAL autorefinement,
   bool allow_local_wrap = true;                      // or else the union with an alpha wrap of the region around it
