@@ -234,6 +234,41 @@ TEST(CliLattice, thick_struts_on_a_fine_mesh_name_their_repair) {
   EXPECT_NE(result.output.find("filled_narrow_faces"), std::string::npos) << result.output;
 }
 
+// The count of `action` in a lattice report's repairs (0 when it is not there).
+std::size_t repair_count(const nlohmann::json& report, const std::string& action) {
+  for (const auto& repair : report["repairs"])
+    if (repair["action"] == action) return repair["count"].get<std::size_t>();
+  return 0;
+}
+
+// The goblet at 100 mm with 1.2 x 1.6 mm struts: 32 faces' hole walls or bands collide at the full
+// inset (their holes are closed with --close-colliding-faces). Inset deeper, 16 of them (one ring
+// of the goblet's 16-fold symmetry) no longer collide and stay open, with a hole at least a strut
+// wide; only the others are closed, and both solids are valid.
+TEST(CliLattice, colliding_faces_open_with_deeper_holes) {
+  ScratchFolder folder;
+  const std::string sizes = "--size 100 --strut-width 1.2 --strut-thickness 1.6";
+  const auto closed_stl = folder.file("closed.stl"), deeper_stl = folder.file("deeper.stl");
+  const nlohmann::json closed =
+      lattice(model_file("goblet.obj"), closed_stl, sizes + " --close-colliding-faces", folder);
+  const nlohmann::json deeper = lattice(model_file("goblet.obj"), deeper_stl, sizes, folder);
+  ASSERT_FALSE(closed.is_null());
+  ASSERT_FALSE(deeper.is_null());
+  expect_report_agrees(closed, expect_printable_file(closed_stl));
+  expect_report_agrees(deeper, expect_printable_file(deeper_stl));
+  const std::size_t closed_before = repair_count(closed, "filled_colliding_faces");
+  EXPECT_EQ(repair_count(closed, "deepened_holes"), 0u);
+  EXPECT_GT(closed_before, 0u);
+  const std::size_t deepened = repair_count(deeper, "deepened_holes");
+  EXPECT_GT(deepened, 0u) << deeper["repairs"].dump();
+  // The deepened faces are among those closed before: every other face is built as it was.
+  EXPECT_EQ(repair_count(deeper, "filled_colliding_faces") + deepened, closed_before) << deeper["repairs"].dump();
+  EXPECT_EQ(repair_count(deeper, "filled_narrow_faces"), repair_count(closed, "filled_narrow_faces"));
+  // Fewer plates: less material, the deeper holes' wider struts included.
+  EXPECT_LT(deeper["volume_mm3"].get<double>(), closed["volume_mm3"].get<double>());
+  EXPECT_FALSE(deeper["locally_wrapped"].get<bool>() || deeper["wrapped"].get<bool>());
+}
+
 TEST(CliLattice, bow_tie_mesh_from_extract_is_taken_as_it_is) {
   ScratchFolder folder;
   const auto bow_ties = folder.file("goblet.ply"), out = folder.file("goblet.3mf");
