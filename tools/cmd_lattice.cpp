@@ -66,6 +66,7 @@ struct LatticeCommand {
   bool single_wall = false;
   bool keep_corners = false;
   bool close_colliding_faces = false;
+  bool straighten_walls = false;
 
   // --nozzle: struts of whole extrusion lines (two when no size is given); --printer or --nozzle:
   // struts the printer cannot make are refused before anything is built.
@@ -118,6 +119,7 @@ struct LatticeCommand {
     if (beams && lowercase_extension(output) != ".3mf") throw InvalidInputError("--beams needs a .3mf output");
     lattice.narrow_faces = narrow == "clamp" ? NarrowFacePolicy::clamp : NarrowFacePolicy::fill;
     lattice.deepen_colliding_holes = !close_colliding_faces;
+    lattice.straighten_colliding_walls = straighten_walls;
     if (isatty(STDERR_FILENO))
       lattice.progress = [](const std::string& stage) { std::cerr << "  ... " << stage << "\n"; };
 
@@ -454,6 +456,9 @@ void add_lattice(CLI::App& app) {
                 "keep the bow tie corners where the attractions put them (no corner moved to open a narrow face)");
   sub->add_flag("--close-colliding-faces", command->close_colliding_faces,
                 "close a face whose hole walls collide at once (no smaller, deeper inset hole tried first)");
+  sub->add_flag("--straighten-walls", command->straighten_walls,
+                "experimental: a face whose hole walls collide first gets walls on its face normal (not leaning with "
+                "the vertex normals)");
   add_extract_options(*sub, command->extract);
   add_triangle_options(*sub, command->triangles);
   sub->add_option("--material", command->material,

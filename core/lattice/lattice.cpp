@@ -63,6 +63,7 @@ class LatticeBuilder {
       : mesh_(polygons), options_(options), frame_(make_frame(mesh_)) {
     parameters_.state.assign(frame_.rings.size(), RingState::open);
     parameters_.inset_scale.assign(frame_.rings.size(), 1.0);
+    parameters_.straight_walls.assign(frame_.rings.size(), false);
     parameters_.top_scale.assign(mesh_.number_of_vertices(), 1.0);
     parameters_.bottom_scale.assign(mesh_.number_of_vertices(), 1.0);
   }
@@ -219,8 +220,9 @@ class LatticeBuilder {
     return std::nullopt;
   }
 
-  // Escalates what made each colliding triangle: the band or wall of an open face insets the
-  // face's hole deeper while it stays printable (deeper_scale), then closes the face (an open
+  // Escalates what made each colliding triangle: the band or wall of an open face straightens
+  // the face's hole walls (straighten_colliding_walls), insets its hole deeper while it stays
+  // printable (deeper_scale), then closes the face (an open
   // border loop turns flush); a cap or a flush wall thins its side (top, bottom, or both for
   // walls) at the triangle's nodes. False when nothing could change any more.
   bool repair_collisions(const Construction& construction, const std::vector<std::pair<Face, Face>>& pairs) {
@@ -245,6 +247,12 @@ class LatticeBuilder {
     bool changed = false;
     for (std::uint32_t r : closing) {
       const bool border = frame_.rings[r].is_border;
+      if (!border && options_.straighten_colliding_walls && !parameters_.straight_walls[r]) {
+        parameters_.straight_walls[r] = true;
+        straightened_.insert(r);
+        changed = true;
+        continue;
+      }
       if (!border)
         if (const std::optional<double> deeper = deeper_scale(r)) {
           parameters_.inset_scale[r] = *deeper;
@@ -253,6 +261,7 @@ class LatticeBuilder {
           continue;
         }
       deepened_.erase(r);
+      straightened_.erase(r);
       parameters_.state[r] = border ? RingState::flush : RingState::filled;
       ++(border ? flushed_borders_ : filled_colliding_);
       changed = true;
@@ -278,6 +287,9 @@ class LatticeBuilder {
                              " times strut_width/2 (wider struts around them), each still at least a strut width "
                              "across"});
     }
+    add_repair(repairs, RepairAction::straightened_walls, straightened_.size(),
+               "warning: the hole walls or bands of these faces intersected other parts of the lattice: their hole "
+               "walls now stand on the face normal instead of leaning with the corners' vertex normals");
     add_repair(repairs, RepairAction::filled_colliding_faces, filled_colliding_,
                "their hole walls or bands intersected other parts of the lattice (sharp fold, short "
                "edge or thin part): the faces were closed");
@@ -448,7 +460,8 @@ class LatticeBuilder {
   Parameters parameters_;
   std::size_t filled_colliding_ = 0, flushed_borders_ = 0;
   std::set<Vertex> thinned_;
-  std::set<std::uint32_t> deepened_;  // faces open with a hole inset deeper than at the start
+  // Faces open at the end with their hole inset deeper than at the start, or with straight walls.
+  std::set<std::uint32_t> deepened_, straightened_;
 };
 
 }  // namespace

@@ -30,6 +30,9 @@ struct LatticeOptions {
   // around it, the hole still at least a strut width across), and is closed only when that does
   // not help; false: closed at once.
   bool deepen_colliding_holes = true;
+  // Before that, such a face's hole walls stand on the face normal instead of the corners' vertex
+  // normals (they no longer lean over in the face plane). Experimental, off by default.
+  bool straighten_colliding_walls = false;
   int max_repair_rounds = 6;                         // exact check + local repair rounds before the last resort
   bool allow_autorefine = true;                      // then the union of what still collides: CGAL autorefinement,
   bool allow_local_wrap = true;                      // or else the union with an alpha wrap of the region around it

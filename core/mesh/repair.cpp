@@ -8,6 +8,7 @@ std::string_view to_string(RepairAction action) {
     case RepairAction::filled_narrow_faces: return "filled_narrow_faces";
     case RepairAction::clamped_narrow_faces: return "clamped_narrow_faces";
     case RepairAction::filled_curved_faces: return "filled_curved_faces";
+    case RepairAction::straightened_walls: return "straightened_walls";
     case RepairAction::deepened_holes: return "deepened_holes";
     case RepairAction::filled_colliding_faces: return "filled_colliding_faces";
     case RepairAction::flush_border_loops: return "flush_border_loops";

@@ -14,6 +14,7 @@ enum class RepairAction : std::uint8_t {
   filled_narrow_faces,     // faces whose hole cannot open at the full strut width, closed
   clamped_narrow_faces,    // ... or opened smaller (NarrowFacePolicy::clamp)
   filled_curved_faces,     // faces too curved for an inset hole, closed by a least-area cap
+  straightened_walls,      // faces whose bands or walls collided, open with walls on the face normal
   deepened_holes,          // faces whose bands or walls collided, open with a smaller hole inset deeper
   filled_colliding_faces,  // faces whose bands or walls collide, closed
   flush_border_loops,      // border loops whose outer walls collide, built flush

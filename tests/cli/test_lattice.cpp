@@ -269,6 +269,26 @@ TEST(CliLattice, colliding_faces_open_with_deeper_holes) {
   EXPECT_FALSE(deeper["locally_wrapped"].get<bool>() || deeper["wrapped"].get<bool>());
 }
 
+// The goblet at 100 mm with the default struts: faces of its cup whose hole walls, standing on the
+// vertex normals, collide (closed even with deeper holes). With --straighten-walls their walls
+// stand on the face normal first, and fewer faces are closed for collisions; both solids valid.
+TEST(CliLattice, straightened_walls_open_faces_closed_for_collisions) {
+  ScratchFolder folder;
+  const auto leaning_stl = folder.file("leaning.stl"), straight_stl = folder.file("straight.stl");
+  const nlohmann::json leaning = lattice(model_file("goblet.obj"), leaning_stl, "--size 100", folder);
+  const nlohmann::json straight =
+      lattice(model_file("goblet.obj"), straight_stl, "--size 100 --straighten-walls", folder);
+  ASSERT_FALSE(leaning.is_null());
+  ASSERT_FALSE(straight.is_null());
+  expect_report_agrees(leaning, expect_printable_file(leaning_stl));
+  expect_report_agrees(straight, expect_printable_file(straight_stl));
+  EXPECT_EQ(repair_count(leaning, "straightened_walls"), 0u);
+  EXPECT_GT(repair_count(leaning, "filled_colliding_faces"), 0u);
+  EXPECT_GT(repair_count(straight, "straightened_walls"), 0u) << straight["repairs"].dump();
+  EXPECT_LT(repair_count(straight, "filled_colliding_faces"), repair_count(leaning, "filled_colliding_faces"));
+  EXPECT_EQ(repair_count(straight, "filled_narrow_faces"), repair_count(leaning, "filled_narrow_faces"));
+}
+
 TEST(CliLattice, bow_tie_mesh_from_extract_is_taken_as_it_is) {
   ScratchFolder folder;
   const auto bow_ties = folder.file("goblet.ply"), out = folder.file("goblet.3mf");

@@ -599,6 +599,7 @@ Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& p
     std::vector<TopBottom> ring_point(k);
     const bool open = parameters.state[r] == RingState::open;
     const double inset = parameters.inset_scale[r] * strut_width / 2;
+    const bool straight = open && r < parameters.straight_walls.size() && parameters.straight_walls[r];
     for (std::size_t i = 0; i < k; ++i) {
       const Vertex v = corner_vertex(i);
       if (!open) {
@@ -606,6 +607,12 @@ Construction construct(const Mesh& mesh, const Frame& frame, const Parameters& p
         continue;
       }
       const Point q = mesh.point(v) + ring_corner_offset(mesh, frame, r, i, inset);
+      if (straight) {
+        const Vector half = frame.face_normal[r] * (strut_thickness / 2);
+        ring_point[i] = {builder.add_point(q + half * parameters.top_scale[v], v),
+                         builder.add_point(q - half * parameters.bottom_scale[v], v)};
+        continue;
+      }
       ring_point[i] = {builder.add_point(q + up[v], v), builder.add_point(q + down[v], v)};
     }
     if (open) {

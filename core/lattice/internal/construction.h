@@ -30,6 +30,10 @@ enum class RingState : std::uint8_t {
 struct Parameters {
   std::vector<RingState> state;     // by ring
   std::vector<double> inset_scale;  // by ring: hole inset = scale * strut_width / 2
+  // By ring (faces; empty: none): the hole's wall stands on the face normal, not on its corners'
+  // vertex normals, so it does not lean over in the face plane (the band then twists from its
+  // nodes, on the vertex normals, to the hole's edge).
+  std::vector<bool> straight_walls;
   // By vertex, for each side: offset = scale * mitre * strut_thickness / 2. A side is thinned
   // alone where its offset surface folds (the concave side of a crease or thin part).
   std::vector<double> top_scale, bottom_scale;
