@@ -353,7 +353,8 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
                         ", components " + std::to_string(in.components) + " -> " + std::to_string(out.components) +
                         ", boundary loops " + std::to_string(in.boundary_loops) + " -> " +
                         std::to_string(out.boundary_loops));
-  const SurfaceDistance distance = surface_distance(result.quads, reference, projection, result.target_edge / 4);
+  // Sampled as `auxmesh info --distance-to` samples (a quarter of the mean edge), so that both say the same.
+  const SurfaceDistance distance = surface_distance(result.quads, reference, projection, quality.edge_mean / 4);
   result.hausdorff = distance.hausdorff;
   result.mean_distance = distance.mean;
   result.folded_faces = distance.faces_against;

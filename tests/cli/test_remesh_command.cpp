@@ -40,5 +40,22 @@ TEST(CliRemesh, cancels_singular_pairs_by_default_and_not_with_no_cancel_singula
   EXPECT_EQ(without_output.find("singular pairs cancelled"), std::string::npos) << without_output;
 }
 
+// The report's distance to the input is the one `auxmesh info --distance-to` measures on the
+// written mesh (the same samples, in the input's units without --size).
+TEST(CliRemesh, reports_the_distance_info_measures) {
+  test::ScratchFolder folder;
+  const auto in = test::model_file("wingnut.obj"), out = folder.file("w.obj"), report = folder.file("w.json");
+  const auto run = run_auxmesh("remesh " + shell_quoted(in) + " -o " + shell_quoted(out) + " --quads 800 --report " +
+                               shell_quoted(report));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json r = nlohmann::json::parse(test::file_bytes(report));
+  const auto info = run_auxmesh("info " + shell_quoted(out) + " --distance-to " + shell_quoted(in));
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  const std::string distances = info.output.substr(info.output.find("distance to"));
+  const double hausdorff = test::number_after(distances, "Hausdorff"), mean = test::number_after(distances, "mean");
+  EXPECT_NEAR(hausdorff, r["hausdorff_mm"].get<double>(), 2e-5 * hausdorff) << info.output;
+  EXPECT_NEAR(mean, r["mean_distance_mm"].get<double>(), 2e-5 * mean) << info.output;
+}
+
 }  // namespace
 }  // namespace auxmesh
