@@ -42,20 +42,34 @@ inline bool on_shared_edge(const M& mesh, const BowTieUp& up, Halfedge h) {
 }
 
 // The halfedges with target v, one per incident face, in counter-clockwise order around v (as
-// seen from outside). For a border vertex the list starts with the face just after the border.
-// Fills `out` (cleared first; reused to spare allocations on hot paths).
+// seen from outside). For a border vertex the list starts with the face just after the border,
+// wherever v's own halfedge is: Surface_mesh keeps a border one there when it adds faces, but
+// CGAL::Euler::join_face (the singularity cancellation's rotations) sets it to a halfedge of the
+// joined face, and a walk from a face in the middle of the fan stops at the border short of the
+// faces before it (the vase at a 26 mm cell lost corners of 5 vertex gaps: a bow tie mesh of
+// Euler characteristic -1 from quads of 0).
+// Fills `result` (cleared first; reused to spare allocations on hot paths).
 inline void incoming_ccw(const Mesh& mesh, Vertex v, std::vector<Halfedge>& result) {
-  result.clear();
-  // Start at a face whose clockwise neighbour is the border, if any.
-  Halfedge start = mesh.halfedge(v);  // incoming; CGAL keeps a border one here if v is on the border
+  // From `start` counter-clockwise, until the fan closes (a null halfedge returned) or the
+  // border comes (the border halfedge out of v returned).
+  const auto walk = [&](Halfedge start) {
+    result.clear();
+    Halfedge h = start;
+    do {
+      result.push_back(h);
+      const Halfedge across = mesh.opposite(h);
+      if (mesh.is_border(across)) return across;
+      h = mesh.prev(across);
+    } while (h != start);
+    return Halfedge();
+  };
+  Halfedge start = mesh.halfedge(v);  // incoming
   if (mesh.is_border(start)) start = mesh.prev(mesh.opposite(start));
-  Halfedge h = start;
-  do {
-    result.push_back(h);
-    const Halfedge across = mesh.opposite(h);
-    if (mesh.is_border(across)) break;
-    h = mesh.prev(across);
-  } while (h != start);
+  const Halfedge border_out = walk(start);
+  if (border_out == Halfedge()) return;  // inside: any start
+  // The face just after the border: the one of the border halfedge into v, across.
+  const Halfedge first = mesh.prev(mesh.opposite(mesh.prev(border_out)));
+  if (first != start) walk(first);
 }
 
 using auxmesh::InternalBowTieSite;  // declared with Pairing, which keeps them

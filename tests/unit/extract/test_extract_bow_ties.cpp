@@ -11,6 +11,7 @@
 #include "tests/support/files.h"
 #include "tests/support/pattern.h"
 
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <gtest/gtest.h>
 
@@ -269,32 +270,99 @@ TEST(ExtractModels, goblet_and_vase_match_the_papers_counts) {
   }
 }
 
-// A valid mesh whose border vertices point at an inner halfedge (as Euler operations, e.g. a
-// collapse or a rotation, may leave them; CGAL's add_face keeps a border one there) extracts as
-// the same mesh built from a polygon soup does.
+// The same bow tie mesh: the same points in the same order, and the same faces, corner by
+// corner from each face's halfedge, of the same kinds.
+void expect_same_bow_tie_mesh(const Mesh& got, const Mesh& expected) {
+  ASSERT_EQ(got.number_of_vertices(), expected.number_of_vertices());
+  ASSERT_EQ(got.number_of_faces(), expected.number_of_faces());
+  for (Vertex v : got.vertices()) EXPECT_EQ(got.point(v), expected.point(v)) << "vertex " << v.idx();
+  const auto kind = got.property_map<Face, FaceKind>(prop::face_kind).first;
+  const auto expected_kind = expected.property_map<Face, FaceKind>(prop::face_kind).first;
+  for (Face f : got.faces()) {
+    std::vector<Vertex> corners, expected_corners;
+    for (Vertex v : CGAL::vertices_around_face(got.halfedge(f), got)) corners.push_back(v);
+    for (Vertex v : CGAL::vertices_around_face(expected.halfedge(f), expected)) expected_corners.push_back(v);
+    EXPECT_EQ(corners, expected_corners) << "face " << f.idx();
+    EXPECT_EQ(kind[f], expected_kind[f]) << "face " << f.idx();
+  }
+}
+
+// A valid mesh whose border vertices point at a face's halfedge, not a border one (as Euler
+// operations leave them: CGAL::Euler::join_face sets it to a halfedge of the joined face; CGAL's
+// add_face keeps a border one there), extracts as the same mesh built from a polygon soup does.
+// Every choice of a vertex's incoming face halfedge: on these meshes the border vertices have
+// two faces (one at a grid's corners); from the face halfedge of a border edge into the vertex
+// (choice 0) a walk counter-clockwise meets the border at once, while the inner edge's (choice
+// 1, all this test tried at first) lies in the face the walk from the border starts at anyway.
+// Before incoming_ccw walked from the border, choice 0 gave the vase 2832 bow tie mesh faces
+// instead of 2786 (incoming_ccw listed one of the two faces at each border vertex).
 TEST(ExtractModels, border_vertices_pointing_inwards_extract_the_same) {
   for (const Mesh& built : {make_vase(), make_cylinder(12, 5), make_grid(8, 6)}) {
-    Mesh turned = built;
-    std::size_t moved = 0;
-    for (Vertex v : turned.vertices()) {
-      if (!turned.is_border(v)) continue;
-      for (Halfedge h : CGAL::halfedges_around_target(turned.halfedge(v), turned))
-        if (!turned.is_border(h) && !turned.is_border(turned.opposite(h))) {
-          turned.set_halfedge(v, h);
-          ++moved;
-          break;
-        }
+    const ExtractResult expected = extract_bow_ties(built);
+    for (std::size_t choice = 0; choice < 3; ++choice) {
+      SCOPED_TRACE("choice " + std::to_string(choice) + ", " + std::to_string(built.number_of_faces()) + " quads");
+      Mesh turned = built;
+      std::size_t moved = 0;
+      for (Vertex v : turned.vertices()) {
+        if (!turned.is_border(v)) continue;
+        std::vector<Halfedge> incoming;  // from the border halfedge into v on, clockwise
+        for (Halfedge h : CGAL::halfedges_around_target(turned.halfedge(v), turned))
+          if (!turned.is_border(h)) incoming.push_back(h);
+        turned.set_halfedge(v, incoming[choice % incoming.size()]);
+        ++moved;
+      }
+      ASSERT_GT(moved, 0u);
+      for (Face f : turned.faces())  // and every face starts at another corner
+        for (int k = 0; k < int(f.idx() % 4); ++k) turned.set_halfedge(f, turned.next(turned.halfedge(f)));
+      const ExtractResult r = extract_bow_ties(turned);
+      EXPECT_EQ(r.pairing.paired_quads, expected.pairing.paired_quads);
+      EXPECT_EQ(r.pairing.internally_paired_quads, expected.pairing.internally_paired_quads);
+      expect_same_bow_tie_mesh(r.bow_tie_mesh, expected.bow_tie_mesh);
+      expect_valid_bow_tie_mesh(turned, r.bow_tie_mesh);
     }
-    ASSERT_GT(moved, 0u);
-    for (Face f : turned.faces())  // and every face starts at another corner
-      for (int k = 0; k < int(f.idx() % 4); ++k) turned.set_halfedge(f, turned.next(turned.halfedge(f)));
-    const ExtractResult expected = extract_bow_ties(built), r = extract_bow_ties(turned);
-    EXPECT_EQ(r.pairing.paired_quads, expected.pairing.paired_quads);
-    EXPECT_EQ(r.pairing.internally_paired_quads, expected.pairing.internally_paired_quads);
-    EXPECT_EQ(r.bow_tie_mesh.number_of_faces(), expected.bow_tie_mesh.number_of_faces());
-    EXPECT_EQ(r.bow_tie_mesh.number_of_vertices(), expected.bow_tie_mesh.number_of_vertices());
-    expect_valid_bow_tie_mesh(turned, r.bow_tie_mesh);
   }
+}
+
+// The singularity cancellation's edge rotation, as it makes it (the two quads joined with
+// CGAL::Euler::join_face, split along another diagonal of their hexagon), at the inner corner of
+// an L of unit quads: the corner keeps two faces and points at a halfedge of the joined face, not
+// at the border. Its extraction is that of the same mesh with every border vertex pointing at a
+// border halfedge (before incoming_ccw walked from the border: one corner of its vertex gap lost,
+// 49 bow tie mesh vertices instead of 50).
+TEST(ExtractModels, edge_rotation_at_a_border_corner_extracts_as_with_border_halfedges) {
+  PolygonSoup soup;  // a 4 x 4 grid without its 2 x 2 top right quarter
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) soup.points.push_back({double(i), double(j), 0});
+  const auto at = [](int i, int j) { return std::size_t(i + 5 * j); };
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+      if (i < 2 || j < 2) soup.faces.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+  Mesh rotated = build_checked_mesh(soup, "L");
+  const Vertex corner(at(2, 2)), below(at(2, 1));
+  ASSERT_EQ(rotated.degree(corner), 4u);
+  // The edge from the inner corner down, re-split along the diagonal from (1, 1) to (3, 2).
+  const Halfedge h = CGAL::halfedge(corner, below, rotated).first;
+  const Halfedge o = rotated.opposite(h);
+  const Vertex p = rotated.target(rotated.next(rotated.next(h))), q = rotated.target(rotated.next(rotated.next(o)));
+  ASSERT_EQ(p, Vertex(at(3, 2)));
+  ASSERT_EQ(q, Vertex(at(1, 1)));
+  const Halfedge joined = CGAL::Euler::join_face(h, rotated);
+  Halfedge into_p, into_q;
+  for (Halfedge g : CGAL::halfedges_around_face(joined, rotated)) {
+    if (rotated.target(g) == p) into_p = g;
+    if (rotated.target(g) == q) into_q = g;
+  }
+  CGAL::Euler::split_face(into_p, into_q, rotated);
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(rotated));
+  ASSERT_EQ(rotated.degree(corner), 3u);
+  ASSERT_TRUE(rotated.is_border(corner));
+  ASSERT_FALSE(rotated.is_border(rotated.halfedge(corner)));  // what the test is about
+  Mesh bordered = rotated;
+  bordered.set_vertex_halfedge_to_border_halfedge();
+  const ExtractResult r = extract_bow_ties(rotated), expected = extract_bow_ties(bordered);
+  EXPECT_EQ(r.pairing.paired_quads, expected.pairing.paired_quads);
+  expect_same_bow_tie_mesh(r.bow_tie_mesh, expected.bow_tie_mesh);
+  expect_valid_bow_tie_mesh(rotated, r.bow_tie_mesh);
 }
 
 TEST(ExtractModels, every_model_keeps_the_invariants) {
