@@ -323,9 +323,14 @@ RemeshResult remesh_to_quads(const Mesh& surface, const RemeshOptions& options) 
     result.cancelling_rotations = cancelled.rotations;
     result.cancelling_collapses = cancelled.collapses;
     // Checked again, and rebuilt in the order a file would give (vertices in index order, so
-    // `on_feature` still fits): the extraction of the rotated mesh as it came out of the Euler
-    // operations failed on the vase at a 26 mm cell (a bow tie mesh of Euler characteristic -1
-    // from a quad mesh of 0), and of the same mesh written and read back did not.
+    // `on_feature` still fits). Not for the extraction (it failed on the mesh as the Euler
+    // operations left it until incoming_ccw walked from the border wherever a border vertex's
+    // halfedge points), but so that the quads in memory have the halfedge order of the written
+    // file: the pairing's search follows halfedge indices (the vase at a 26 mm cell: 70 gap
+    // faces from the file and with the rebuild, 69 without), and the relaxation sums around a
+    // vertex and a face from their halfedges (without: the same faces, but most coordinates
+    // off in their last bits, up to 4e-16 of the longest side, the five triangle meshes at
+    // 3,000 quads).
     PolygonSoup soup;
     for (Vertex v : result.quads.vertices()) {
       const Point& p = result.quads.point(v);
