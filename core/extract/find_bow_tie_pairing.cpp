@@ -260,7 +260,8 @@ Pairing find_bow_tie_pairing(const Mesh& quads, const PairingOptions& options) {
       options.method == PairingMethod::global && face_count > 0 && best.internally_paired_quads < best.quads;
   BowTieUp improved;
   internal::GlobalPairingStats stats;
-  // (The global pairing, the longer task, on the calling thread.)
+  // (The global pairing, the longer task, is task 0, which the calling thread usually takes first:
+  // run_tasks hands tasks out in order, not to a fixed thread. Which thread runs it changes nothing.)
   internal::run_tasks(improve ? 2 : 1, threads, [&](std::size_t task, std::size_t) {
     if (task == 1 || !improve) {
       best.internally_paired_upper_bound = internal::internally_paired_upper_bound(quads, best_up);
